@@ -1,0 +1,12 @@
+"""sb3_vic: variable impedance control for Stable-Baselines3 (Bogdanovic et al., RA-L 2020).
+
+Importing the package registers its env ids, e.g. ``sb3_vic/Hopper-VariableGain-v0``.
+"""
+
+from sb3_vic.registration import register_envs, registered_ids
+
+__version__ = "0.1.0"
+
+register_envs()
+
+__all__ = ["__version__", "registered_ids"]

@@ -1,0 +1,6 @@
+"""PyBullet robots driven by a joint-impedance command."""
+
+from sb3_vic.envs.base import ImpedanceEnv
+from sb3_vic.envs.hopper import HopperEnv
+
+__all__ = ["HopperEnv", "ImpedanceEnv"]

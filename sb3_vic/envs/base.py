@@ -1,0 +1,220 @@
+"""The shared PyBullet world: one joint-impedance command, evaluated at every physics step.
+
+Every action parametrisation of the paper is a special case of the law
+
+    tau = clip(kp * (q_des - q) - kd * dq + tau_ff + tau_comp(q), -tau_max, tau_max)
+
+where ``tau_comp`` is the robot's own feedforward (gravity compensation on the arm, zero
+on the hopper). An :class:`ImpedanceEnv` takes that command as its action (a ``Dict`` of
+four per-joint arrays), holds it for ``decimation`` physics steps and re-evaluates the law
+at each of them. The wrappers in :mod:`sb3_vic.wrappers` map a policy's ``[-1, 1]``
+action onto the command.
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+import pybullet as p
+from gymnasium import spaces
+
+COMMAND_KEYS = ("q_des", "kp", "kd", "tau_ff")
+
+
+class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
+    """Base class of the robots: a DIRECT PyBullet client and the impedance law.
+
+    Subclasses load their world in :meth:`_build_world`, set the state in
+    :meth:`_reset_world` and define the observation and reward terms.
+
+    Args:
+        q_low, q_high: joint position limits, rad, shape ``(n_joints,)``.
+        tau_max: torque limit per joint, Nm, scalar or shape ``(n_joints,)``.
+        physics_dt: physics time step, s.
+        decimation: physics steps per env step (the command is held that long).
+        episode_duration: simulated seconds after which an episode is truncated.
+        render_mode: ``None`` (DIRECT), ``"human"`` (GUI) or ``"rgb_array"`` (offscreen).
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["human", "rgb_array"], "render_fps": 30}
+    #: joint velocity (rad/s) beyond which the simulation is taken to have diverged
+    divergence_velocity: ClassVar[float] = 1000.0
+    #: camera for ``rgb_array``: target (m), distance (m), yaw and pitch (deg)
+    camera: ClassVar[dict[str, Any]] = {"target": (0.0, 0.0, 0.3), "distance": 1.2, "yaw": 0.0, "pitch": -10.0}
+
+    def __init__(
+        self,
+        *,
+        q_low: np.ndarray,
+        q_high: np.ndarray,
+        tau_max: float | np.ndarray,
+        physics_dt: float,
+        decimation: int,
+        episode_duration: float,
+        render_mode: str | None = None,
+    ) -> None:
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode={render_mode!r} is not supported; use None, 'human' or 'rgb_array'")
+        if isinstance(decimation, bool) or not isinstance(decimation, (int, np.integer)) or decimation < 1:
+            raise ValueError(f"decimation must be an integer >= 1, got {decimation!r}")
+        if not np.isfinite(episode_duration) or episode_duration <= 0:
+            raise ValueError(f"episode_duration must be a positive number of seconds, got {episode_duration!r}")
+        self.q_low = np.asarray(q_low, dtype=np.float64)
+        self.q_high = np.asarray(q_high, dtype=np.float64)
+        self.n_joints = self.q_low.shape[0]
+        self.tau_max = np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (self.n_joints,)).copy()
+        if not np.all(self.tau_max > 0):
+            raise ValueError(f"tau_max must be positive, got {tau_max!r}")
+        self.physics_dt = float(physics_dt)
+        self.decimation = int(decimation)
+        self.dt = self.physics_dt * self.decimation
+        self.episode_duration = float(episode_duration)
+        self.max_episode_steps = int(round(self.episode_duration / self.dt))
+        self.render_mode = render_mode
+        self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.dt))}
+
+        n = self.n_joints
+        self.action_space = spaces.Dict(
+            {
+                "q_des": spaces.Box(self.q_low, self.q_high, dtype=np.float64),
+                "kp": spaces.Box(0.0, np.inf, (n,), dtype=np.float64),
+                "kd": spaces.Box(0.0, np.inf, (n,), dtype=np.float64),
+                "tau_ff": spaces.Box(-self.tau_max, self.tau_max, dtype=np.float64),
+            }
+        )
+        self._client = p.connect(p.GUI if render_mode == "human" else p.DIRECT)
+        p.setTimeStep(self.physics_dt, physicsClientId=self._client)
+        p.setGravity(0.0, 0.0, -9.81, physicsClientId=self._client)
+        self.robot, self.joint_ids = self._build_world()
+        for link in range(-1, p.getNumJoints(self.robot, physicsClientId=self._client)):
+            p.changeDynamics(self.robot, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
+                             physicsClientId=self._client)
+        self._step_count = 0
+        self._command = self._zero_command()
+        self._tau = np.zeros(n)
+
+    # --- subclass interface -------------------------------------------------------------
+    def _build_world(self) -> tuple[int, list[int]]:
+        """Load the robot and scene; return the robot's body id and its actuated joint ids."""
+        raise NotImplementedError
+
+    def _reset_world(self) -> None:
+        """Put the robot and scene in a new initial state, drawing from ``self.np_random``."""
+        raise NotImplementedError
+
+    def _observe(self) -> np.ndarray:
+        raise NotImplementedError
+
+    def _reward_terms(self) -> dict[str, float]:
+        """The reward of the env step just taken, term by term; the reward is their sum."""
+        raise NotImplementedError
+
+    def _feedforward_torque(self, q: np.ndarray) -> np.ndarray | None:
+        """The robot's own feedforward torque (Nm), added under every parametrisation."""
+        return None
+
+    def _before_env_step(self) -> None:
+        """Called once per env step, before the physics steps (e.g. to move the ground)."""
+
+    def _after_physics_step(self, substep: int) -> None:
+        """Called after each physics step (e.g. to record contact forces)."""
+
+    def _step_info(self) -> dict[str, Any]:
+        """Robot-specific entries of the step's ``info``."""
+        return {}
+
+    # --- the impedance law --------------------------------------------------------------
+    def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """Actuated joint positions (rad) and velocities (rad/s), each shape ``(n_joints,)``."""
+        states = p.getJointStates(self.robot, self.joint_ids, physicsClientId=self._client)
+        return np.array([s[0] for s in states]), np.array([s[1] for s in states])
+
+    def impedance_torque(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
+        """The law for the command in force, clipped to ``tau_max``; Nm, shape ``(n_joints,)``."""
+        c = self._command
+        tau = c["kp"] * (c["q_des"] - q) - c["kd"] * dq + c["tau_ff"]
+        tau_comp = self._feedforward_torque(q)
+        if tau_comp is not None:
+            tau = tau + tau_comp
+        return np.clip(tau, -self.tau_max, self.tau_max)
+
+    def _zero_command(self) -> dict[str, np.ndarray]:
+        zeros = np.zeros(self.n_joints)
+        return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": zeros}
+
+    def _validated_command(self, action: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        if not isinstance(action, dict) or set(action) != set(COMMAND_KEYS):
+            got = sorted(action) if isinstance(action, dict) else type(action).__name__
+            raise ValueError(f"the command must be a dict with keys {list(COMMAND_KEYS)}, got {got}")
+        command = {}
+        for key in COMMAND_KEYS:
+            value = np.asarray(action[key], dtype=np.float64)
+            if value.shape != (self.n_joints,):
+                raise ValueError(f"command[{key!r}] must have shape ({self.n_joints},), got {value.shape}")
+            if not np.all(np.isfinite(value)):
+                raise ValueError(f"command[{key!r}] must be finite, got {value}")
+            command[key] = value
+        if np.any(command["kp"] < 0) or np.any(command["kd"] < 0):
+            raise ValueError(f"gains must be >= 0, got kp={command['kp']}, kd={command['kd']}")
+        return command
+
+    # --- gymnasium API ------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        self._step_count = 0
+        self._command = self._zero_command()
+        self._tau = np.zeros(self.n_joints)
+        self._reset_world()
+        return self._observe(), self._info()
+
+    def step(self, action: dict[str, np.ndarray]):
+        self._command = self._validated_command(action)
+        self._before_env_step()
+        cid = self._client
+        for substep in range(self.decimation):
+            q, dq = self.joint_state()
+            self._tau = self.impedance_torque(q, dq)
+            p.setJointMotorControlArray(self.robot, self.joint_ids, p.TORQUE_CONTROL, forces=self._tau,
+                                        physicsClientId=cid)
+            p.stepSimulation(physicsClientId=cid)
+            self._after_physics_step(substep)
+        self._step_count += 1
+        obs = self._observe()
+        q, dq = self.joint_state()
+        diverged = not (np.all(np.isfinite(obs)) and np.all(np.abs(dq) < self.divergence_velocity))
+        if diverged:
+            terms = {name: 0.0 for name in self._reward_terms()}
+            obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
+        else:
+            terms = self._reward_terms()
+        truncated = diverged or self._step_count >= self.max_episode_steps
+        info = self._info(q)
+        info["reward_terms"] = terms
+        info["diverged"] = diverged
+        return obs, float(sum(terms.values())), False, truncated, info
+
+    def _info(self, q: np.ndarray | None = None) -> dict[str, Any]:
+        if q is None:
+            q, _ = self.joint_state()
+        c = self._command
+        return {"q_des": c["q_des"].copy(), "kp": c["kp"].copy(), "kd": c["kd"].copy(),
+                "q": q, "tau": self._tau.copy(), **self._step_info()}
+
+    def render(self) -> np.ndarray | None:
+        """An RGB frame, shape ``(240, 320, 3)`` uint8, in ``rgb_array`` mode; ``None`` otherwise."""
+        if self.render_mode != "rgb_array":
+            return None
+        cam = self.camera
+        view = p.computeViewMatrixFromYawPitchRoll(cam["target"], cam["distance"], cam["yaw"], cam["pitch"], 0.0, 2,
+                                                   physicsClientId=self._client)
+        proj = p.computeProjectionMatrixFOV(60.0, 320 / 240, 0.01, 10.0, physicsClientId=self._client)
+        _, _, rgba, _, _ = p.getCameraImage(320, 240, view, proj, renderer=p.ER_TINY_RENDERER,
+                                            physicsClientId=self._client)
+        return np.asarray(rgba, dtype=np.uint8).reshape(240, 320, 4)[:, :, :3]
+
+    def close(self) -> None:
+        if getattr(self, "_client", None) is not None and p.isConnected(self._client):
+            p.disconnect(self._client)
+        self._client = None

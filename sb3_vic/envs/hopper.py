@@ -1,0 +1,209 @@
+"""The single-leg hopper of Bogdanovic et al. (2020), section IV, on a ground that moves."""
+
+from __future__ import annotations
+
+from importlib import resources
+from typing import Any
+
+import numpy as np
+import pybullet as p
+from gymnasium import spaces
+
+from sb3_vic.envs.base import ImpedanceEnv
+
+SEGMENT_LENGTH = 0.16  # m, hip to knee and knee to foot centre
+FOOT_RADIUS = 0.025  # m
+STRETCHED_HEIGHT = 2 * SEGMENT_LENGTH + FOOT_RADIUS  # m, hip over the ground with the leg straight
+TOTAL_MASS = 0.485 + 0.15 + 0.025 + 0.007  # kg, as in assets/hopper.urdf
+BODY_WEIGHT = TOTAL_MASS * 9.81  # N
+
+
+class HopperEnv(ImpedanceEnv):
+    """ODRI single-leg hopper: a base on a vertical slider and a 2-DOF leg (hip, knee).
+
+    Physics runs at 1 kHz; the joint-impedance command is held for ``decimation`` steps.
+
+    Observation (6,): base height (m, world frame), base vertical velocity (m/s),
+    hip and knee positions (rad), hip and knee velocities (rad/s). No contact information.
+
+    Reward terms, per env step (``info["reward_terms"]``):
+
+    - ``height``: ``height_weight * h``, with ``h`` the base height over the current ground (m);
+    - ``flight_bonus``: ``flight_weight * max(0, h - 0.345)``; only reachable in flight,
+      since 0.345 m is the hip height with the leg fully stretched;
+    - ``impact``: ``-impact_weight * max(0, F / (m g) - impact_threshold)``, with ``F`` the
+      peak robot-ground normal force over the env step (N), in body weights;
+    - ``smoothness``: ``-smoothness_weight * ||tau_t - tau_{t-1}||^2`` on the mean torque
+      of consecutive env steps (Nm).
+
+    Ground: the ground's height is drawn from ``ground_range`` (m) at reset and again every
+    ``ground_change_interval`` seconds (drawn uniformly from that range) while the foot is
+    clear of the new surface, so the ground never jumps into the leg.
+
+    Args:
+        decimation: physics steps per env step (8: 125 Hz policy, 16: 62.5 Hz).
+        episode_duration: episode length before truncation, s.
+        tau_max: joint torque limit, Nm.
+        randomize_ground: whether the ground moves; if False it stays at height 0.
+        ground_range: ``(low, high)`` ground heights, m.
+        ground_change_interval: ``(low, high)`` seconds between ground changes.
+        render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
+
+    Example:
+        >>> from sb3_vic.envs import HopperEnv
+        >>> env = HopperEnv()
+        >>> obs, info = env.reset(seed=0)
+        >>> obs.shape
+        (6,)
+    """
+
+    camera = {"target": (0.0, 0.0, 0.35), "distance": 1.3, "yaw": 0.0, "pitch": -5.0}
+
+    def __init__(
+        self,
+        decimation: int = 16,
+        episode_duration: float = 2.0,
+        tau_max: float = 2.5,
+        randomize_ground: bool = True,
+        ground_range: tuple[float, float] = (-0.05, 0.05),
+        ground_change_interval: tuple[float, float] = (0.5, 1.0),
+        height_weight: float = 1.0,
+        flight_weight: float = 10.0,
+        impact_weight: float = 0.1,
+        impact_threshold: float = 10.0,
+        smoothness_weight: float = 0.01,
+        render_mode: str | None = None,
+    ) -> None:
+        self.ground_range = _ordered_pair("ground_range", ground_range, minimum=-np.inf)
+        self.ground_change_interval = _ordered_pair("ground_change_interval", ground_change_interval, minimum=1e-3)
+        self.randomize_ground = bool(randomize_ground)
+        for name, value in (("height_weight", height_weight), ("flight_weight", flight_weight),
+                            ("impact_weight", impact_weight), ("impact_threshold", impact_threshold),
+                            ("smoothness_weight", smoothness_weight)):
+            if not np.isfinite(value) or value < 0:
+                raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+        self.weights = {"height": float(height_weight), "flight": float(flight_weight),
+                        "impact": float(impact_weight), "smoothness": float(smoothness_weight)}
+        self.impact_threshold = float(impact_threshold)
+        super().__init__(
+            q_low=np.array([-1.2, -2.4]),
+            q_high=np.array([1.2, 2.4]),
+            tau_max=tau_max,
+            physics_dt=0.001,
+            decimation=decimation,
+            episode_duration=episode_duration,
+            render_mode=render_mode,
+        )
+        self.observation_space = spaces.Box(-np.inf, np.inf, (6,), dtype=np.float32)
+
+    # --- world --------------------------------------------------------------------------
+    def _build_world(self) -> tuple[int, list[int]]:
+        cid = self._client
+        urdf = resources.files("sb3_vic.envs") / "assets" / "hopper.urdf"
+        with resources.as_file(urdf) as path:
+            robot = p.loadURDF(str(path), useFixedBase=True, physicsClientId=cid)
+        names = {p.getJointInfo(robot, j, physicsClientId=cid)[1].decode(): j
+                 for j in range(p.getNumJoints(robot, physicsClientId=cid))}
+        self._slider, self._foot = names["slider"], names["foot_fixed"]
+        joint_ids = [names["hip"], names["knee"]]
+        # Free the slider and leg joints of pybullet's default velocity motors.
+        all_joints = [self._slider, *joint_ids]
+        p.setJointMotorControlArray(robot, all_joints, p.VELOCITY_CONTROL, forces=[0.0] * 3, physicsClientId=cid)
+        half = (1.0, 1.0, 0.5)
+        shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=cid)
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=(0.35, 0.55, 0.35, 1.0),
+                                     physicsClientId=cid)
+        self._ground = p.createMultiBody(0.0, shape, visual, basePosition=(0.0, 0.0, -half[2]), physicsClientId=cid)
+        p.changeDynamics(self._ground, -1, lateralFriction=0.8, restitution=0.0, physicsClientId=cid)
+        p.changeDynamics(robot, self._foot, lateralFriction=0.8, restitution=0.0, physicsClientId=cid)
+        self.ground_height = 0.0
+        self._peak_force = 0.0
+        self._tau_sum = np.zeros(2)
+        self._tau_mean_prev = np.zeros(2)
+        self._next_ground_change = np.inf
+        return robot, joint_ids
+
+    def _set_ground(self, height: float) -> None:
+        self.ground_height = float(height)
+        p.resetBasePositionAndOrientation(self._ground, (0.0, 0.0, height - 0.5), (0.0, 0.0, 0.0, 1.0),
+                                          physicsClientId=self._client)
+
+    def _draw_ground_change_time(self) -> float:
+        if not self.randomize_ground:
+            return np.inf
+        return self._step_count * self.dt + self.np_random.uniform(*self.ground_change_interval)
+
+    def _reset_world(self) -> None:
+        rng, cid = self.np_random, self._client
+        self._set_ground(rng.uniform(*self.ground_range) if self.randomize_ground else 0.0)
+        self._next_ground_change = self._draw_ground_change_time()
+        hip = rng.uniform(-0.3, 0.3)
+        knee = rng.uniform(-1.2, -0.4)
+        leg_height = SEGMENT_LENGTH * (np.cos(hip) + np.cos(hip + knee)) + FOOT_RADIUS
+        base_z = self.ground_height + leg_height + rng.uniform(0.0, 0.05)
+        for joint, value in ((self._slider, base_z), (self.joint_ids[0], hip), (self.joint_ids[1], knee)):
+            p.resetJointState(self.robot, joint, value, 0.0, physicsClientId=cid)
+        self._peak_force = 0.0
+        self._tau_mean_prev = np.zeros(2)
+
+    # --- per step -----------------------------------------------------------------------
+    def foot_clearance(self) -> float:
+        """Height of the foot's lowest point over the ground, m (negative: penetration)."""
+        foot_z = p.getLinkState(self.robot, self._foot, physicsClientId=self._client)[0][2]
+        return foot_z - FOOT_RADIUS - self.ground_height
+
+    def _before_env_step(self) -> None:
+        self._peak_force = 0.0
+        self._tau_sum = np.zeros(2)
+        if self._step_count * self.dt >= self._next_ground_change:
+            candidate = self.np_random.uniform(*self.ground_range)
+            clearance = self.foot_clearance() + self.ground_height - candidate
+            if clearance > 0.005 and not self._contacts():
+                self._set_ground(candidate)
+                self._next_ground_change = self._draw_ground_change_time()
+
+    def _contacts(self) -> tuple:
+        return p.getContactPoints(self.robot, self._ground, physicsClientId=self._client)
+
+    def _after_physics_step(self, substep: int) -> None:
+        force = sum(c[9] for c in self._contacts())
+        self._peak_force = max(self._peak_force, force)
+        self._tau_sum += self._tau
+
+    def base_state(self) -> tuple[float, float]:
+        """Base height (m, world frame) and vertical velocity (m/s)."""
+        z, vz = p.getJointState(self.robot, self._slider, physicsClientId=self._client)[:2]
+        return z, vz
+
+    def _observe(self) -> np.ndarray:
+        z, vz = self.base_state()
+        q, dq = self.joint_state()
+        return np.array([z, vz, q[0], q[1], dq[0], dq[1]], dtype=np.float32)
+
+    def _reward_terms(self) -> dict[str, float]:
+        w = self.weights
+        h = self.base_state()[0] - self.ground_height
+        tau_mean = self._tau_sum / self.decimation
+        terms = {
+            "height": w["height"] * h,
+            "flight_bonus": w["flight"] * max(0.0, h - STRETCHED_HEIGHT),
+            "impact": -w["impact"] * max(0.0, self._peak_force / BODY_WEIGHT - self.impact_threshold),
+            "smoothness": -w["smoothness"] * float(np.sum((tau_mean - self._tau_mean_prev) ** 2)),
+        }
+        self._tau_mean_prev = tau_mean
+        return {k: float(v) for k, v in terms.items()}
+
+    def _step_info(self) -> dict[str, Any]:
+        z = self.base_state()[0]
+        return {"ground_height": self.ground_height, "base_height": z - self.ground_height,
+                "contact_force": self._peak_force, "in_contact": bool(self._contacts())}
+
+
+def _ordered_pair(name: str, value: Any, minimum: float) -> tuple[float, float]:
+    try:
+        low, high = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a pair (low, high) of numbers, got {value!r}") from None
+    if not (np.isfinite(low) and np.isfinite(high)) or low > high or low < minimum:
+        raise ValueError(f"{name} must be a finite pair with {minimum} <= low <= high, got {value!r}")
+    return low, high

@@ -1,0 +1,171 @@
+"""The paper's three action parametrisations, each mapping a ``[-1, 1]`` action onto a command.
+
+Every wrapper exposes ``Box(-1, 1, (d,), float32)`` and turns the policy's action into the
+joint-impedance command ``{q_des, kp, kd, tau_ff}`` of an :class:`~sb3_vic.envs.ImpedanceEnv`,
+which evaluates the law at every physics step. Desired positions span the joint ranges:
+``-1`` is the lower limit, ``+1`` the upper one.
+"""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from sb3_vic.envs.base import ImpedanceEnv
+
+#: Kd / sqrt(Kp) of the ODRI hopper's default gains (kp 5 Nm/rad, kd 0.1 Nm s/rad)
+DEFAULT_DAMPING = 0.1 / np.sqrt(5.0)
+
+
+class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
+    """Base class: a flat ``[-1, 1]`` action of ``action_dim`` entries mapped onto a command.
+
+    Subclasses set :attr:`has_position_targets` and implement :meth:`command`.
+    """
+
+    has_position_targets: ClassVar[bool]
+
+    def __init__(self, env: gym.Env, action_dim: int) -> None:
+        if not isinstance(env.unwrapped, ImpedanceEnv):
+            raise TypeError(f"{type(self).__name__} wraps an sb3_vic ImpedanceEnv, got {type(env.unwrapped).__name__}")
+        gym.ActionWrapper.__init__(self, env)
+        self.robot: ImpedanceEnv = env.unwrapped
+        self.action_space = spaces.Box(-1.0, 1.0, (action_dim,), dtype=np.float32)
+
+    def action(self, action: np.ndarray) -> dict[str, np.ndarray]:
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != self.action_space.shape:
+            raise ValueError(f"{type(self).__name__} expects an action of shape {self.action_space.shape}, "
+                             f"got shape {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{type(self).__name__} got a non-finite action {a}; actions must be finite in [-1, 1]")
+        return self.command(np.clip(a, -1.0, 1.0))
+
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        """The command for a finite action ``a`` in ``[-1, 1]``, shape ``(action_dim,)``."""
+        raise NotImplementedError
+
+    def joint_targets(self, a: np.ndarray) -> np.ndarray:
+        """Desired joint positions (rad) spanning the joint ranges for ``a`` in ``[-1, 1]^n``."""
+        robot = self.robot
+        return robot.q_low + 0.5 * (a + 1.0) * (robot.q_high - robot.q_low)
+
+
+class TorqueControl(ImpedanceAction):
+    """Direct torque: ``tau = a * tau_max``; no desired positions, zero gains.
+
+    Example:
+        >>> from sb3_vic.envs import HopperEnv
+        >>> env = TorqueControl(HopperEnv())
+        >>> env.action_space
+        Box(-1.0, 1.0, (2,), float32)
+    """
+
+    has_position_targets = False
+
+    def __init__(self, env: gym.Env) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self)
+        super().__init__(env, env.unwrapped.n_joints)
+
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        zeros = np.zeros(self.robot.n_joints)
+        return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": a * self.robot.tau_max}
+
+
+class FixedGainPD(ImpedanceAction):
+    """Fixed-gain PD: the action is the desired joint positions; ``kp`` and ``kd`` are constant.
+
+    Args:
+        kp: stiffness, Nm/rad, scalar or per joint; must be > 0.
+        kd: damping, Nm s/rad, scalar or per joint, >= 0; default ``DEFAULT_DAMPING * sqrt(kp)``.
+
+    Example:
+        >>> from sb3_vic.envs import HopperEnv
+        >>> env = FixedGainPD(HopperEnv(), kp=5.0)
+        >>> env.kd.round(3)
+        array([0.1, 0.1])
+    """
+
+    has_position_targets = True
+
+    def __init__(self, env: gym.Env, kp: float | np.ndarray, kd: float | np.ndarray | None = None) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, kp=kp, kd=kd)
+        super().__init__(env, env.unwrapped.n_joints)
+        n = self.robot.n_joints
+        self.kp = _per_joint("kp", kp, n, positive=True)
+        self.kd = DEFAULT_DAMPING * np.sqrt(self.kp) if kd is None else _per_joint("kd", kd, n, positive=False)
+
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        return {"q_des": self.joint_targets(a), "kp": self.kp, "kd": self.kd, "tau_ff": np.zeros(self.robot.n_joints)}
+
+
+class VariableGainPD(ImpedanceAction):
+    """Variable-gain PD: the action is desired positions and one stiffness per joint.
+
+    The first ``n`` entries are the targets, the last ``n`` the stiffness, mapped onto
+    ``kp_range`` on a log scale (``kp = low * (high / low) ** u``, ``u = (a + 1) / 2``) or
+    linearly; damping follows the stiffness, ``kd = damping * sqrt(kp)``.
+
+    Args:
+        kp_range: ``(low, high)`` stiffness, Nm/rad, scalars or per joint, ``0 < low < high``.
+        damping: the ratio ``kd / sqrt(kp)``, >= 0.
+        scale: ``"log"`` (default) or ``"linear"``.
+
+    Example:
+        >>> from sb3_vic.envs import HopperEnv
+        >>> env = VariableGainPD(HopperEnv(), kp_range=(0.5, 10.0))
+        >>> env.action_space.shape
+        (4,)
+    """
+
+    has_position_targets = True
+
+    def __init__(
+        self,
+        env: gym.Env,
+        kp_range: tuple[float, float],
+        damping: float = DEFAULT_DAMPING,
+        scale: str = "log",
+    ) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, kp_range=kp_range, damping=damping, scale=scale)
+        n = env.unwrapped.n_joints
+        super().__init__(env, 2 * n)
+        try:
+            low, high = kp_range
+        except (TypeError, ValueError):
+            raise ValueError(f"kp_range must be a pair (low, high), got {kp_range!r}") from None
+        self.kp_low = _per_joint("kp_range low", low, n, positive=True)
+        self.kp_high = _per_joint("kp_range high", high, n, positive=True)
+        if np.any(self.kp_low >= self.kp_high):
+            raise ValueError(f"kp_range must have low < high, got {kp_range!r}")
+        self.damping = float(_per_joint("damping", damping, 1, positive=False)[0])
+        if scale not in ("log", "linear"):
+            raise ValueError(f"scale must be 'log' or 'linear', got {scale!r}")
+        self.scale = scale
+
+    def stiffness(self, a: np.ndarray) -> np.ndarray:
+        """Stiffness (Nm/rad) for gain actions ``a`` in ``[-1, 1]^n``."""
+        u = 0.5 * (a + 1.0)
+        if self.scale == "log":
+            return self.kp_low * (self.kp_high / self.kp_low) ** u
+        return self.kp_low + u * (self.kp_high - self.kp_low)
+
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        n = self.robot.n_joints
+        kp = self.stiffness(a[n:])
+        return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": np.zeros(n)}
+
+
+def _per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
+    """``value`` broadcast to shape ``(n,)``; ValueError unless finite and > 0 (or >= 0)."""
+    try:
+        array = np.broadcast_to(np.asarray(value, dtype=np.float64), (n,)).copy()
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number or {n} numbers, got {value!r}") from None
+    bound_ok = array > 0 if positive else array >= 0
+    if not np.all(np.isfinite(array) & bound_ok):
+        raise ValueError(f"{name} must be finite and {'> 0' if positive else '>= 0'}, got {value!r}")
+    return array

@@ -1,0 +1,54 @@
+"""The paper's trajectory-tracking reward (section IV)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from sb3_vic.wrappers.control import ImpedanceAction
+
+
+class TrajectoryTrackingReward(gym.Wrapper, gym.utils.RecordConstructorArgs):
+    """Adds ``r_tt = -k * ||q_des^t - q^{t+1}||^2`` to the reward.
+
+    ``q_des^t`` is the desired position commanded at env step ``t`` and ``q^{t+1}`` the joint
+    position reached at the end of that step (rad). The term is zero when the target is
+    reached and does not penalise motion. It is reported as ``info["reward_terms"]["tracking"]``.
+
+    Args:
+        env: a :class:`FixedGainPD` or :class:`VariableGainPD` env (one with desired positions).
+        k: weight, per rad^2, >= 0.
+
+    Example:
+        >>> from sb3_vic.envs import HopperEnv
+        >>> from sb3_vic.wrappers import VariableGainPD
+        >>> env = TrajectoryTrackingReward(VariableGainPD(HopperEnv(), kp_range=(0.5, 10.0)), k=1.0)
+    """
+
+    def __init__(self, env: gym.Env, k: float) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, k=k)
+        gym.Wrapper.__init__(self, env)
+        control = _find_parametrisation(env)
+        if control is None or not control.has_position_targets:
+            name = "no parametrisation" if control is None else type(control).__name__
+            raise TypeError(f"TrajectoryTrackingReward needs desired positions (FixedGainPD or VariableGainPD), "
+                            f"but the env has {name}")
+        if not np.isfinite(k) or k < 0:
+            raise ValueError(f"k must be a finite number >= 0, got {k!r}")
+        self.k = float(k)
+
+    def step(self, action: Any):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        tracking = 0.0 if info["diverged"] else -self.k * float(np.sum((info["q_des"] - info["q"]) ** 2))
+        info["reward_terms"]["tracking"] = tracking
+        return obs, float(reward) + tracking, terminated, truncated, info
+
+
+def _find_parametrisation(env: gym.Env) -> ImpedanceAction | None:
+    while isinstance(env, gym.Wrapper):
+        if isinstance(env, ImpedanceAction):
+            return env
+        env = env.env
+    return None
