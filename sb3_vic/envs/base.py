@@ -2,10 +2,12 @@
 
 Every action parametrisation of the paper is a special case of the law
 
-    tau = clip(kp * (q_des - q) - kd * dq + tau_ff + tau_comp(q), -tau_max, tau_max)
+    tau = clip(kp * (q_des - q) - kd * dq + tau_ff + tau_comp(q), -tau_lim(dq), tau_lim(dq))
 
 where ``tau_comp`` is the robot's own feedforward (gravity compensation on the arm, zero
-on the hopper). An :class:`ImpedanceEnv` takes that command as its action (a ``Dict`` of
+on the hopper) and ``tau_lim`` the motor's torque-speed envelope: ``tau_max`` when braking,
+``tau_max * max(0, 1 - |dq| / max_joint_velocity)`` when driving the joint in the direction
+it already moves (a DC motor at its voltage limit; no envelope if ``max_joint_velocity`` is None). An :class:`ImpedanceEnv` takes that command as its action (a ``Dict`` of
 four per-joint arrays), holds it for ``decimation`` physics steps and re-evaluates the law
 at each of them. The wrappers in :mod:`sb3_vic.wrappers` map a policy's ``[-1, 1]``
 action onto the command.
@@ -32,6 +34,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     Args:
         q_low, q_high: joint position limits, rad, shape ``(n_joints,)``.
         tau_max: torque limit per joint, Nm, scalar or shape ``(n_joints,)``.
+        max_joint_velocity: no-load joint speed of the motors, rad/s, or None for no envelope.
         physics_dt: physics time step, s.
         decimation: physics steps per env step (the command is held that long).
         episode_duration: simulated seconds after which an episode is truncated.
@@ -50,6 +53,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         q_low: np.ndarray,
         q_high: np.ndarray,
         tau_max: float | np.ndarray,
+        max_joint_velocity: float | None,
         physics_dt: float,
         decimation: int,
         episode_duration: float,
@@ -65,8 +69,11 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self.q_high = np.asarray(q_high, dtype=np.float64)
         self.n_joints = self.q_low.shape[0]
         self.tau_max = np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (self.n_joints,)).copy()
-        if not np.all(self.tau_max > 0):
-            raise ValueError(f"tau_max must be positive, got {tau_max!r}")
+        if not np.all(np.isfinite(self.tau_max) & (self.tau_max > 0)):
+            raise ValueError(f"tau_max must be finite and > 0, got {tau_max!r}")
+        if max_joint_velocity is not None and not (np.isfinite(max_joint_velocity) and max_joint_velocity > 0):
+            raise ValueError(f"max_joint_velocity must be None or finite and > 0, got {max_joint_velocity!r}")
+        self.max_joint_velocity = None if max_joint_velocity is None else float(max_joint_velocity)
         self.physics_dt = float(physics_dt)
         self.decimation = int(decimation)
         self.dt = self.physics_dt * self.decimation
@@ -132,13 +139,17 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         return np.array([s[0] for s in states]), np.array([s[1] for s in states])
 
     def impedance_torque(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
-        """The law for the command in force, clipped to ``tau_max``; Nm, shape ``(n_joints,)``."""
+        """The law for the command in force, clipped to the torque-speed envelope; Nm, shape ``(n_joints,)``."""
         c = self._command
         tau = c["kp"] * (c["q_des"] - q) - c["kd"] * dq + c["tau_ff"]
         tau_comp = self._feedforward_torque(q)
         if tau_comp is not None:
             tau = tau + tau_comp
-        return np.clip(tau, -self.tau_max, self.tau_max)
+        limit = self.tau_max
+        if self.max_joint_velocity is not None:
+            envelope = self.tau_max * np.clip(1.0 - np.abs(dq) / self.max_joint_velocity, 0.0, 1.0)
+            limit = np.where(tau * dq > 0.0, envelope, self.tau_max)
+        return np.clip(tau, -limit, limit)
 
     def _zero_command(self) -> dict[str, np.ndarray]:
         zeros = np.zeros(self.n_joints)

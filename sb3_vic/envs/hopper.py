@@ -16,6 +16,7 @@ FOOT_RADIUS = 0.025  # m
 STRETCHED_HEIGHT = 2 * SEGMENT_LENGTH + FOOT_RADIUS  # m, hip over the ground with the leg straight
 TOTAL_MASS = 0.485 + 0.15 + 0.025 + 0.007  # kg, as in assets/hopper.urdf
 BODY_WEIGHT = TOTAL_MASS * 9.81  # N
+FOOT_STIFFNESS, FOOT_DAMPING = 2.0e4, 150.0  # N/m and N s/m of the foot's rubber contact
 
 
 class HopperEnv(ImpedanceEnv):
@@ -44,6 +45,8 @@ class HopperEnv(ImpedanceEnv):
         decimation: physics steps per env step (8: 125 Hz policy, 16: 62.5 Hz).
         episode_duration: episode length before truncation, s.
         tau_max: joint torque limit, Nm.
+        max_joint_velocity: the motors' no-load speed, rad/s (torque falls linearly to zero
+            there when driving); None for an ideal motor.
         randomize_ground: whether the ground moves; if False it stays at height 0.
         ground_range: ``(low, high)`` ground heights, m.
         ground_change_interval: ``(low, high)`` seconds between ground changes.
@@ -64,12 +67,13 @@ class HopperEnv(ImpedanceEnv):
         decimation: int = 16,
         episode_duration: float = 2.0,
         tau_max: float = 2.5,
+        max_joint_velocity: float | None = 80.0,
         randomize_ground: bool = True,
         ground_range: tuple[float, float] = (-0.05, 0.05),
         ground_change_interval: tuple[float, float] = (0.5, 1.0),
         height_weight: float = 1.0,
         flight_weight: float = 10.0,
-        impact_weight: float = 0.1,
+        impact_weight: float = 1.0,
         impact_threshold: float = 10.0,
         smoothness_weight: float = 0.01,
         render_mode: str | None = None,
@@ -89,6 +93,7 @@ class HopperEnv(ImpedanceEnv):
             q_low=np.array([-1.2, -2.4]),
             q_high=np.array([1.2, 2.4]),
             tau_max=tau_max,
+            max_joint_velocity=max_joint_velocity,
             physics_dt=0.001,
             decimation=decimation,
             episode_duration=episode_duration,
@@ -115,7 +120,10 @@ class HopperEnv(ImpedanceEnv):
                                      physicsClientId=cid)
         self._ground = p.createMultiBody(0.0, shape, visual, basePosition=(0.0, 0.0, -half[2]), physicsClientId=cid)
         p.changeDynamics(self._ground, -1, lateralFriction=0.8, restitution=0.0, physicsClientId=cid)
-        p.changeDynamics(robot, self._foot, lateralFriction=0.8, restitution=0.0, physicsClientId=cid)
+        # A rubber foot: a compliant contact (N/m, N s/m) instead of a rigid one, so landing
+        # forces are physical and not one-step impulses.
+        p.changeDynamics(robot, self._foot, lateralFriction=0.8, restitution=0.0, contactStiffness=FOOT_STIFFNESS,
+                         contactDamping=FOOT_DAMPING, physicsClientId=cid)
         self.ground_height = 0.0
         self._peak_force = 0.0
         self._tau_sum = np.zeros(2)

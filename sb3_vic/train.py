@@ -1,0 +1,171 @@
+"""Train a policy on an sb3_vic env: ``python -m sb3_vic.train --algo td3 --env sb3_vic/Hopper-VariableGain-v0``.
+
+Hyperparameters come from the id's entry in the packaged rl_zoo3-style config
+(``zoo_configs/<algo>.yml``) or from ``--conf-file``. Flags follow rl_zoo3's names. A run
+folder ``<log-folder>/<algo>/<env>_<n>/`` receives the TensorBoard events, ``config.yml``
+(the resolved config), ``evaluations.npz`` and ``best_model.zip`` from periodic
+evaluation, and ``final_model.zip`` (plus ``vecnormalize.pkl`` when ``normalize`` is set).
+"""
+
+from __future__ import annotations
+
+import argparse
+import difflib
+import sys
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import torch
+import yaml
+from stable_baselines3 import DDPG, TD3
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import CallbackList, EvalCallback
+from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.logger import configure
+from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+
+import sb3_vic
+from sb3_vic.callbacks import ImpedanceLoggerCallback
+from sb3_vic.config import ALGOS, ConfigError, entry_for, load_config, packaged_config, parse_key_values, parse_value
+
+ALGO_CLASSES: dict[str, type[BaseAlgorithm]] = {"ddpg": DDPG, "td3": TD3}
+NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m sb3_vic.train", description=__doc__.split("\n")[0])
+    parser.add_argument("--algo", required=True, help=f"one of {', '.join(ALGOS)}")
+    parser.add_argument("--env", required=True, help="an sb3_vic id, e.g. sb3_vic/Hopper-VariableGain-v0")
+    parser.add_argument("--conf-file", help="rl_zoo3-style YAML (default: the packaged zoo_configs/<algo>.yml)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("-n", "--n-timesteps", type=int, help="overrides the config's n_timesteps")
+    parser.add_argument("--env-kwargs", nargs="+", metavar="KEY:VALUE", help="env kwargs, e.g. kp:3.0")
+    parser.add_argument("--hyperparams", nargs="+", metavar="KEY:VALUE", help="override hyperparameters")
+    parser.add_argument("-f", "--log-folder", default="logs", help="runs go to <log-folder>/<algo>/<env>_<n>/")
+    parser.add_argument("--eval-freq", type=int, default=10000, help="evaluate every N steps (-1: never)")
+    parser.add_argument("--eval-episodes", type=int, default=5)
+    parser.add_argument("--num-threads", type=int, default=1, help="torch threads (-1: torch's default)")
+    parser.add_argument("--no-progress", action="store_true", help="hide the progress bar")
+    parser.add_argument("--device", default="auto")
+    return parser
+
+
+def resolve_env_id(name: str) -> str:
+    """The registered id for ``name`` (the ``sb3_vic/`` prefix may be left out)."""
+    known = sb3_vic.registered_ids()
+    candidate = name if "/" in name else f"{sb3_vic.registration.NAMESPACE}/{name}"
+    if candidate in known:
+        return candidate
+    close = difflib.get_close_matches(candidate, known, n=3, cutoff=0.5)
+    hint = f"; close matches: {', '.join(close)}" if close else f"; known ids: {', '.join(known)}"
+    raise ConfigError(f"unknown env id {name!r}{hint}")
+
+
+def resolve_config(args: argparse.Namespace) -> dict[str, Any]:
+    """Everything a run needs, from the flags and the config file; raises ConfigError."""
+    if args.algo not in ALGOS:
+        raise ConfigError(f"unknown algorithm {args.algo!r}; choose one of {', '.join(ALGOS)}")
+    env_id = resolve_env_id(args.env)
+    path = Path(args.conf_file) if args.conf_file else packaged_config(args.algo)
+    hyperparams = entry_for(load_config(path), env_id, path)
+    hyperparams.update(parse_key_values(args.hyperparams, "--hyperparams"))
+    if args.n_timesteps is not None:
+        hyperparams["n_timesteps"] = args.n_timesteps
+    n_timesteps = hyperparams["n_timesteps"]
+    if isinstance(n_timesteps, bool) or not isinstance(n_timesteps, (int, float)) or n_timesteps < 1:
+        raise ConfigError(f"n_timesteps must be a positive number, got {n_timesteps!r}")
+    return {"algo": args.algo, "env_id": env_id, "seed": args.seed, "conf_file": str(path),
+            "env_kwargs": parse_key_values(args.env_kwargs, "--env-kwargs"), "hyperparams": hyperparams,
+            "sb3_vic_version": sb3_vic.__version__}
+
+
+def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:
+    """Turn an rl_zoo3 entry into the algorithm's constructor kwargs (no code is executed)."""
+    kwargs = {k: v for k, v in hyperparams.items() if k not in ("n_timesteps", "noise_type", "noise_std",
+                                                               "normalize", "n_envs")}
+    kwargs.setdefault("policy", "MlpPolicy")
+    if isinstance(kwargs.get("policy_kwargs"), str):
+        kwargs["policy_kwargs"] = parse_value(kwargs["policy_kwargs"])
+    if isinstance(kwargs.get("train_freq"), list):
+        kwargs["train_freq"] = tuple(kwargs["train_freq"])
+    noise_type = hyperparams.get("noise_type")
+    if noise_type is not None:
+        if noise_type not in NOISE_TYPES:
+            raise ConfigError(f"unknown noise_type {noise_type!r}; choose one of {', '.join(NOISE_TYPES)}")
+        std = float(hyperparams.get("noise_std", 0.1))
+        kwargs["action_noise"] = NOISE_TYPES[noise_type](np.zeros(n_actions), std * np.ones(n_actions))
+    return kwargs
+
+
+def next_run_dir(log_folder: str | Path, algo: str, env_id: str) -> Path:
+    """``<log_folder>/<algo>/<env>_<n>`` with the first ``n`` not yet taken (runs are never overwritten)."""
+    name = env_id.split("/")[-1]
+    parent = Path(log_folder) / algo
+    taken = [int(p.name.rsplit("_", 1)[1]) for p in parent.glob(f"{name}_*") if p.name.rsplit("_", 1)[1].isdigit()]
+    return parent / f"{name}_{max(taken, default=0) + 1}"
+
+
+def make_envs(config: dict[str, Any], seed: int, n_envs: int) -> VecEnv:
+    return make_vec_env(config["env_id"], n_envs=n_envs, seed=seed, env_kwargs=config["env_kwargs"])
+
+
+def train(config: dict[str, Any], log_folder: str | Path, eval_freq: int = 10000, eval_episodes: int = 5,
+          progress_bar: bool = True, device: str = "auto") -> Path:
+    """Run one training described by ``config`` (see :func:`resolve_config`); return the run folder."""
+    hyperparams = config["hyperparams"]
+    n_envs = int(hyperparams.get("n_envs", 1))
+    env = make_envs(config, config["seed"], n_envs)
+    eval_env = make_envs(config, config["seed"] + 1000, 1)
+    if hyperparams.get("normalize"):
+        normalize_kwargs = hyperparams["normalize"] if isinstance(hyperparams["normalize"], dict) else {}
+        env = VecNormalize(env, **normalize_kwargs)
+        eval_env = VecNormalize(eval_env, training=False, norm_reward=False)
+    kwargs = algo_kwargs(hyperparams, env.action_space.shape[0])
+    model = ALGO_CLASSES[config["algo"]](env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
+
+    run_dir = next_run_dir(log_folder, config["algo"], config["env_id"])
+    run_dir.mkdir(parents=True)
+    (run_dir / "config.yml").write_text(yaml.safe_dump(_plain(config), sort_keys=False))
+    model.set_logger(configure(str(run_dir), ["csv", "tensorboard"]))
+    callbacks = [ImpedanceLoggerCallback()]
+    if eval_freq > 0:
+        callbacks.append(EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=max(eval_freq // n_envs, 1),
+                                      log_path=str(run_dir), best_model_save_path=str(run_dir), verbose=0))
+    model.learn(int(hyperparams["n_timesteps"]), callback=CallbackList(callbacks), progress_bar=progress_bar)
+    model.save(run_dir / "final_model.zip")
+    if isinstance(env, VecNormalize):
+        env.save(str(run_dir / "vecnormalize.pkl"))
+    env.close()
+    eval_env.close()
+    return run_dir
+
+
+def _plain(value: Any) -> Any:
+    """``value`` with tuples as lists and classes as their names, for YAML."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, type):
+        return value.__name__
+    return value
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = build_parser().parse_args(argv)
+    try:
+        config = resolve_config(args)
+        gym.make(config["env_id"], **config["env_kwargs"]).close()  # fail early on bad env kwargs
+    except (ConfigError, ValueError, TypeError) as error:
+        sys.exit(f"sb3_vic.train: error: {error}")
+    if args.num_threads > 0:
+        torch.set_num_threads(args.num_threads)
+    run_dir = train(config, args.log_folder, args.eval_freq, args.eval_episodes, not args.no_progress, args.device)
+    print(f"run saved in {run_dir}")
+
+
+if __name__ == "__main__":
+    main()
