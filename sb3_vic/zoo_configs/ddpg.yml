@@ -2,7 +2,7 @@
 # Every hopper id shares one entry; the evidence these values were tuned on is in the README.
 
 sb3_vic/Hopper-Torque-v0: &hopper
-  n_timesteps: !!float 1e5
+  n_timesteps: !!float 6e4
   policy: 'MlpPolicy'
   learning_rate: !!float 1e-3
   buffer_size: 200000

@@ -1,0 +1,82 @@
+"""The hopper env: ground randomisation, truncation, reward terms."""
+
+import numpy as np
+import pytest
+
+from sb3_vic.envs import HopperEnv
+from sb3_vic.envs.hopper import STRETCHED_HEIGHT
+from sb3_vic.wrappers import FixedGainPD
+
+from conftest import rollout
+
+
+def random_actions(n, dim=2, seed=0):
+    return np.random.default_rng(seed).uniform(-1, 1, (n, dim))
+
+
+def test_ground_height_stays_in_range_and_changes_within_an_episode():
+    env = FixedGainPD(HopperEnv(episode_duration=6.0), kp=5.0)
+    _, _, infos = rollout(env, random_actions(env.unwrapped.max_episode_steps))
+    heights = np.array([info["ground_height"] for info in infos])
+    assert np.all((heights >= -0.05) & (heights <= 0.05))
+    assert len(np.unique(heights)) >= 3
+
+
+def test_ground_range_kwarg_and_switch_off():
+    env = FixedGainPD(HopperEnv(episode_duration=4.0, ground_range=(0.01, 0.02)), kp=5.0)
+    heights = [i["ground_height"] for i in rollout(env, random_actions(250))[2]]
+    assert min(heights) >= 0.01 and max(heights) <= 0.02 and len(set(heights)) >= 2
+    env = FixedGainPD(HopperEnv(episode_duration=4.0, randomize_ground=False), kp=5.0)
+    assert {i["ground_height"] for i in rollout(env, random_actions(250))[2]} == {0.0}
+
+
+def test_episode_is_truncated_after_its_duration():
+    env = FixedGainPD(HopperEnv(episode_duration=1.0, decimation=8), kp=5.0)
+    _, rewards, infos = rollout(env, random_actions(1000))
+    assert len(rewards) == 125  # 1 s at 1 kHz / 8
+
+
+def test_observation_is_base_and_joint_state(hopper):
+    env = FixedGainPD(hopper, kp=5.0)
+    obs, _, _, _, info = env.step(np.zeros(2))
+    z, vz = hopper.base_state()
+    q, dq = hopper.joint_state()
+    np.testing.assert_allclose(obs, np.array([z, vz, *q, *dq], dtype=np.float32))
+    assert obs.dtype == np.float32
+
+
+def test_reward_terms_sum_to_the_reward_and_flight_bonus_only_in_flight():
+    env = FixedGainPD(HopperEnv(), kp=5.0)
+    _, rewards, infos = rollout(env, random_actions(125))
+    for reward, info in zip(rewards, infos):
+        terms = info["reward_terms"]
+        assert set(terms) == {"height", "flight_bonus", "impact", "smoothness"}
+        assert all(isinstance(v, float) for v in terms.values())
+        assert reward == pytest.approx(sum(terms.values()))
+        assert terms["impact"] <= 0 and terms["smoothness"] <= 0
+        if terms["flight_bonus"] > 0:
+            assert not info["in_contact"] and info["base_height"] > STRETCHED_HEIGHT
+
+
+def test_standing_still_gets_no_impact_penalty_and_no_flight_bonus():
+    env = FixedGainPD(HopperEnv(randomize_ground=False), kp=5.0)
+    _, _, infos = rollout(env, [np.array([0.2, -0.3])] * 100)
+    last = infos[-1]
+    assert last["in_contact"]
+    assert last["reward_terms"]["flight_bonus"] == 0.0
+    assert last["reward_terms"]["impact"] == 0.0
+    assert last["contact_force"] == pytest.approx(0.667 * 9.81, rel=0.05)  # it carries its weight
+
+
+@pytest.mark.parametrize("kwargs", [{"decimation": 0}, {"decimation": 2.5}, {"tau_max": -1.0},
+                                    {"ground_range": (0.05, -0.05)}, {"episode_duration": 0.0}])
+def test_bad_env_kwargs_raise_value_error(kwargs):
+    with pytest.raises(ValueError):
+        HopperEnv(**kwargs)
+
+
+def test_rgb_array_render():
+    env = HopperEnv(render_mode="rgb_array")
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (240, 320, 3) and frame.dtype == np.uint8 and frame.std() > 0

@@ -1,0 +1,73 @@
+"""Registered ids, the checkers of gymnasium and SB3, and determinism."""
+
+import subprocess
+import sys
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gymnasium_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+import sb3_vic
+from sb3_vic.wrappers import FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
+
+from conftest import rollout
+
+HOPPER_IDS = {
+    "sb3_vic/Hopper-Torque-v0": (TorqueControl, False, 2),
+    "sb3_vic/Hopper-FixedGain-v0": (FixedGainPD, False, 2),
+    "sb3_vic/Hopper-FixedGain-Tracking-v0": (FixedGainPD, True, 2),
+    "sb3_vic/Hopper-VariableGain-v0": (VariableGainPD, False, 4),
+    "sb3_vic/Hopper-VariableGain-Tracking-v0": (VariableGainPD, True, 4),
+}
+
+
+def test_registered_ids():
+    assert set(HOPPER_IDS) <= set(sb3_vic.registered_ids())
+    for env_id in sb3_vic.registered_ids():
+        assert env_id in gym.registry
+
+
+@pytest.mark.parametrize("env_id", sorted(HOPPER_IDS))
+def test_each_id_builds_its_wrappers_and_passes_the_checkers(env_id):
+    control, tracking, action_dim = HOPPER_IDS[env_id]
+    env = gym.make(env_id)
+    assert env.action_space == gym.spaces.Box(-1.0, 1.0, (action_dim,), np.float32)
+    assert env.observation_space.shape == (6,)
+    outer = env.env.env  # inside gym.make's OrderEnforcing and PassiveEnvChecker
+    assert isinstance(outer, TrajectoryTrackingReward if tracking else control)
+    assert isinstance(outer.env, control) if tracking else True
+    sb3_check_env(env, warn=True)
+    gymnasium_check_env(gym.make(env_id).env.env, skip_render_check=True)
+
+
+def test_fixed_gain_kp_kwarg():
+    assert gym.make("sb3_vic/Hopper-FixedGain-v0").spec.kwargs["kp"] == 5.0
+    env = gym.make("sb3_vic/Hopper-FixedGain-v0", kp=3.0)
+    env.reset(seed=0)
+    np.testing.assert_allclose(env.step(np.zeros(2))[4]["kp"], [3.0, 3.0])
+
+
+def test_unknown_kwarg_names_the_allowed_ones():
+    with pytest.raises(ValueError, match="unknown kwarg 'kpp'.*'kp'"):
+        gym.make("sb3_vic/Hopper-FixedGain-v0", kpp=3.0)
+
+
+def test_make_with_module_prefix_needs_no_prior_import():
+    code = ("import gymnasium as gym; env = gym.make('sb3_vic:sb3_vic/Hopper-VariableGain-v0'); "
+            "print(env.action_space.shape)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip().endswith("(4,)")
+
+
+@pytest.mark.parametrize("env_id", sorted(HOPPER_IDS))
+def test_seeded_runs_are_deterministic(env_id):
+    actions = np.random.default_rng(1).uniform(-1, 1, (200, HOPPER_IDS[env_id][2]))
+    obs_a, rewards_a, infos_a = rollout(gym.make(env_id), actions, seed=7)
+    obs_b, rewards_b, infos_b = rollout(gym.make(env_id), actions, seed=7)
+    np.testing.assert_array_equal(obs_a, obs_b)
+    np.testing.assert_array_equal(rewards_a, rewards_b)
+    assert [i["ground_height"] for i in infos_a] == [i["ground_height"] for i in infos_b]
+    obs_c, _, _ = rollout(gym.make(env_id), actions, seed=8)
+    assert not np.array_equal(obs_a[0], obs_c[0])

@@ -1,0 +1,86 @@
+"""Smoke runs of ``python -m sb3_vic.train`` and of rl_zoo3 on our configs; one-line errors."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from stable_baselines3 import TD3
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+from sb3_vic.train import main
+
+ROOT = Path(__file__).resolve().parents[1]
+SHORT = ["-n", "400", "--eval-freq", "200", "--eval-episodes", "1", "--no-progress",
+         "--hyperparams", "learning_starts:100", "batch_size:32"]
+
+
+@pytest.mark.parametrize("algo", ["td3", "ddpg"])
+def test_short_training_writes_models_evaluations_config_and_tensorboard(tmp_path, algo):
+    main(["--algo", algo, "--env", "sb3_vic/Hopper-VariableGain-v0", "-f", str(tmp_path), "--seed", "3", *SHORT,
+          "--env-kwargs", "episode_duration:0.5"])
+    run = tmp_path / algo / "Hopper-VariableGain-v0_1"
+    for name in ("final_model.zip", "best_model.zip", "evaluations.npz", "config.yml", "progress.csv"):
+        assert (run / name).is_file(), name
+    config = yaml.safe_load((run / "config.yml").read_text())
+    assert config["env_id"] == "sb3_vic/Hopper-VariableGain-v0" and config["seed"] == 3
+    assert config["hyperparams"]["n_timesteps"] == 400 and config["env_kwargs"] == {"episode_duration": 0.5}
+    assert np.load(run / "evaluations.npz")["timesteps"].tolist() == [200, 400]
+    events = EventAccumulator(str(next(run.glob("events.out.tfevents.*"))))
+    events.Reload()
+    tags = set(events.Tags()["scalars"])
+    assert {"rollout/ep_rew_mean", "reward_terms/height", "reward_terms/impact", "impedance/kp_mean_0",
+            "impedance/target_error_1", "eval/mean_reward"} <= tags
+    kp_values = [e.value for e in events.Scalars("impedance/kp_mean_0")]
+    assert all(0.5 <= v <= 10.0 for v in kp_values)
+
+
+def test_runs_are_never_overwritten_and_models_load(tmp_path):
+    for _ in range(2):
+        main(["--algo", "td3", "--env", "Hopper-FixedGain-Tracking-v0", "-f", str(tmp_path), *SHORT,
+              "--eval-freq", "-1", "--env-kwargs", "kp:3.0"])
+    runs = sorted(p.name for p in (tmp_path / "td3").iterdir())
+    assert runs == ["Hopper-FixedGain-Tracking-v0_1", "Hopper-FixedGain-Tracking-v0_2"]
+    model = TD3.load(tmp_path / "td3" / runs[0] / "final_model.zip")
+    assert model.action_space.shape == (2,)
+
+
+def run_cli(*args, cwd=ROOT):
+    return subprocess.run([sys.executable, "-m", "sb3_vic.train", *args], capture_output=True, text=True, cwd=cwd)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--algo", "td3", "--env", "sb3_vic/Hopper-VariableGian-v0"],
+     "unknown env id 'sb3_vic/Hopper-VariableGian-v0'; close matches: sb3_vic/Hopper-VariableGain-v0"),
+    (["--algo", "sac", "--env", "sb3_vic/Hopper-Torque-v0"], "unknown algorithm 'sac'"),
+    (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--env-kwargs", "kp:-1"], "unknown kwarg 'kp'"),
+    (["--algo", "td3", "--env", "sb3_vic/Hopper-FixedGain-v0", "--env-kwargs", "kp:-1"], "kp must be finite and > 0"),
+])
+def test_cli_errors_are_one_line_without_traceback(args, message):
+    result = run_cli(*args)
+    assert result.returncode != 0
+    assert "Traceback" not in result.stderr
+    lines = [line for line in result.stderr.splitlines() if line.strip() and "pybullet build time" not in line]
+    assert len(lines) == 1 and message in lines[0], result.stderr
+
+
+def test_config_without_the_id_names_close_matches(tmp_path):
+    conf = tmp_path / "mine.yml"
+    conf.write_text("sb3_vic/Hopper-VariableGain-Tracking-v0:\n  n_timesteps: 100\n")
+    result = run_cli("--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-v0", "--conf-file", str(conf))
+    assert result.returncode != 0 and "Traceback" not in result.stderr
+    assert f"{conf} has no entry for sb3_vic/Hopper-VariableGain-v0; close matches: " \
+           "sb3_vic/Hopper-VariableGain-Tracking-v0" in result.stderr
+
+
+def test_rl_zoo3_trains_on_our_config_unchanged(tmp_path):
+    pytest.importorskip("rl_zoo3")
+    result = subprocess.run(
+        [sys.executable, "-m", "rl_zoo3.train", "--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-v0",
+         "--gym-packages", "sb3_vic", "--conf-file", str(ROOT / "zoo_configs" / "td3.yml"), "-n", "300",
+         "--eval-freq", "-1", "-f", str(tmp_path), "--hyperparams", "learning_starts:100"],
+        capture_output=True, text=True, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert list(tmp_path.rglob("*Hopper-VariableGain-v0.zip"))

@@ -1,0 +1,105 @@
+"""Each parametrisation's mapping at -1, 0 and +1, and the tracking reward."""
+
+import numpy as np
+import pytest
+
+from sb3_vic.envs import HopperEnv
+from sb3_vic.wrappers import DEFAULT_DAMPING, FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
+
+Q_LOW, Q_HIGH = np.array([-1.2, -2.4]), np.array([1.2, 2.4])
+
+
+def test_torque_control_mapping(hopper):
+    env = TorqueControl(hopper)
+    assert env.action_space.shape == (2,) and env.action_space.dtype == np.float32
+    for a, tau in ((-1.0, -2.5), (0.0, 0.0), (1.0, 2.5)):
+        c = env.action(np.full(2, a, dtype=np.float32))
+        np.testing.assert_allclose(c["tau_ff"], [tau, tau])
+        np.testing.assert_array_equal(c["kp"], 0.0)
+        np.testing.assert_array_equal(c["kd"], 0.0)
+
+
+def test_fixed_gain_mapping(hopper):
+    env = FixedGainPD(hopper, kp=5.0)
+    for a, q in ((-1.0, Q_LOW), (0.0, np.zeros(2)), (1.0, Q_HIGH)):
+        c = env.action(np.full(2, a))
+        np.testing.assert_allclose(c["q_des"], q)
+        np.testing.assert_allclose(c["kp"], 5.0)
+        np.testing.assert_allclose(c["kd"], 0.1)
+        np.testing.assert_array_equal(c["tau_ff"], 0.0)
+    np.testing.assert_allclose(FixedGainPD(hopper, kp=3.0, kd=0.2).action(np.zeros(2))["kd"], 0.2)
+
+
+@pytest.mark.parametrize("scale, middle", [("log", np.sqrt(0.5 * 10.0)), ("linear", 5.25)])
+def test_variable_gain_mapping(hopper, scale, middle):
+    env = VariableGainPD(hopper, kp_range=(0.5, 10.0), scale=scale)
+    assert env.action_space.shape == (4,)
+    for a, q, kp in ((-1.0, Q_LOW, 0.5), (0.0, np.zeros(2), middle), (1.0, Q_HIGH, 10.0)):
+        c = env.action(np.full(4, a))
+        np.testing.assert_allclose(c["q_des"], q)
+        np.testing.assert_allclose(c["kp"], kp)
+        np.testing.assert_allclose(c["kd"], DEFAULT_DAMPING * np.sqrt(kp))
+    # targets and gains are independent per joint
+    c = env.action(np.array([1.0, -1.0, -1.0, 1.0]))
+    np.testing.assert_allclose(c["q_des"], [1.2, -2.4])
+    np.testing.assert_allclose(c["kp"], [0.5, 10.0])
+
+
+def test_tracking_term_matches_hand_computation():
+    k = 2.0
+    plain = VariableGainPD(HopperEnv(), kp_range=(0.5, 10.0))
+    tracked = TrajectoryTrackingReward(VariableGainPD(HopperEnv(), kp_range=(0.5, 10.0)), k=k)
+    plain.reset(seed=3)
+    tracked.reset(seed=3)
+    for action in np.random.default_rng(0).uniform(-1, 1, (20, 4)):
+        _, r_plain, _, _, _ = plain.step(action)
+        _, r_tracked, _, _, info = tracked.step(action)
+        q_des = Q_LOW + 0.5 * (action[:2] + 1.0) * (Q_HIGH - Q_LOW)  # the desired position, by hand
+        q_next = np.array(tracked.unwrapped.joint_state()[0])  # where the joints are after the step
+        expected = -k * float(np.sum((q_des - q_next) ** 2))
+        assert info["reward_terms"]["tracking"] == pytest.approx(expected, rel=1e-9)
+        assert r_tracked == pytest.approx(r_plain + expected, rel=1e-9)
+        assert expected < 0
+
+
+def test_tracking_refuses_torque_control(hopper):
+    with pytest.raises(TypeError, match="needs desired positions.*TorqueControl"):
+        TrajectoryTrackingReward(TorqueControl(hopper), k=1.0)
+    with pytest.raises(TypeError, match="needs desired positions"):
+        TrajectoryTrackingReward(hopper, k=1.0)
+
+
+def test_info_carries_the_command_in_force(hopper):
+    env = FixedGainPD(hopper, kp=5.0)
+    info = env.step(np.array([0.5, -0.5]))[4]
+    np.testing.assert_allclose(info["q_des"], [0.6, -1.2])
+    np.testing.assert_allclose(info["kp"], [5.0, 5.0])
+    np.testing.assert_allclose(info["kd"], [0.1, 0.1])
+    np.testing.assert_allclose(info["q"], hopper.joint_state()[0])
+    assert info["tau"].shape == (2,)
+    info = TorqueControl(hopper).step(np.array([0.2, 0.2]))[4]
+    np.testing.assert_array_equal(info["q_des"], 0.0)
+    np.testing.assert_array_equal(info["kp"], 0.0)
+
+
+@pytest.mark.parametrize("make", [
+    lambda env: FixedGainPD(env, kp=-1.0),
+    lambda env: FixedGainPD(env, kp=0.0),
+    lambda env: VariableGainPD(env, kp_range=(10.0, 0.5)),
+    lambda env: VariableGainPD(env, kp_range=(0.0, 10.0)),
+    lambda env: VariableGainPD(env, kp_range=(0.5, 10.0), scale="cubic"),
+])
+def test_bad_gains_raise_value_error(hopper, make):
+    with pytest.raises(ValueError):
+        make(hopper)
+
+
+@pytest.mark.parametrize("action, match", [
+    (np.array([np.nan, 0.0]), "non-finite"),
+    (np.array([np.inf, 0.0]), "non-finite"),
+    (np.zeros(3), "shape"),
+])
+def test_bad_actions_raise_value_error(hopper, action, match):
+    env = FixedGainPD(hopper, kp=5.0)
+    with pytest.raises(ValueError, match=match):
+        env.step(action)
