@@ -20,13 +20,13 @@ from torch import nn
 
 ALGOS = ("ddpg", "td3")
 
+ACTIVATIONS = ("ReLU", "Tanh", "ELU", "LeakyReLU", "SiLU", "GELU", "Sigmoid")
 #: names a config string may use, mapped to what they stand for
 ALLOWED_NAMES: dict[str, Any] = {
     "True": True, "False": False, "None": None,
-    **{f"{prefix}{name}": getattr(nn, name)
-       for prefix in ("nn.", "th.nn.", "torch.nn.")
-       for name in ("ReLU", "Tanh", "ELU", "LeakyReLU", "SiLU", "GELU", "Sigmoid")},
+    **{f"{prefix}{name}": getattr(nn, name) for prefix in ("nn.", "th.nn.", "torch.nn.") for name in ACTIVATIONS},
 }
+ALLOWED_HINT = f"True, False, None and nn.{{{','.join(ACTIVATIONS)}}} (also as th.nn.* or torch.nn.*)"
 
 
 class ConfigError(ValueError):
@@ -65,9 +65,9 @@ def _evaluate(node: ast.AST, text: str) -> Any:
         name = ast.unparse(node)
         if name in ALLOWED_NAMES:
             return ALLOWED_NAMES[name]
-        raise ConfigError(f"name {name!r} is not allowed in {text!r}; allowed: {sorted(ALLOWED_NAMES)}")
+        raise ConfigError(f"name {name!r} is not allowed in {text!r}; allowed names: {ALLOWED_HINT}")
     raise ConfigError(f"{ast.unparse(node)!r} is not allowed in {text!r}: only literals, lists, dicts, "
-                      f"dict(key=value) and the names {sorted(ALLOWED_NAMES)}")
+                      f"dict(key=value) and the names {ALLOWED_HINT}")
 
 
 def parse_key_values(pairs: list[str] | None, flag: str) -> dict[str, Any]:

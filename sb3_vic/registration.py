@@ -12,6 +12,7 @@ from functools import partial
 from typing import Any
 
 import gymnasium as gym
+import numpy as np
 
 from sb3_vic.envs import HopperEnv, ImpedanceEnv
 from sb3_vic.wrappers import FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
@@ -59,6 +60,7 @@ def make_env(robot: str, control: str, tracking: bool, **kwargs: Any) -> gym.Env
         if owner is None:
             allowed = sorted(set().union(*groups.values()))
             raise ValueError(f"unknown kwarg {key!r} for {env_id(robot, control, tracking)}; allowed: {allowed}")
+        _check_type(key, value, groups[owner][key], env_id(robot, control, tracking))
         split[owner][key] = value
     env: gym.Env = control_class(env_class(**split["env"]), **split["control"])
     if tracking:
@@ -66,8 +68,26 @@ def make_env(robot: str, control: str, tracking: bool, **kwargs: Any) -> gym.Env
     return env
 
 
-def _parameters(cls: type) -> set[str]:
-    return {name for name in inspect.signature(cls.__init__).parameters if name not in ("self", "env")}
+def _parameters(cls: type) -> dict[str, Any]:
+    """Constructor parameters of ``cls`` and their defaults (``inspect.Parameter.empty`` if none)."""
+    return {name: param.default for name, param in inspect.signature(cls.__init__).parameters.items()
+            if name not in ("self", "env")}
+
+
+def _check_type(key: str, value: Any, default: Any, name: str) -> None:
+    """ValueError unless ``value`` has the kind of the parameter's default (number, flag, pair, text)."""
+    if isinstance(default, bool):
+        ok, kind = isinstance(value, (bool, np.bool_)), "True or False"
+    elif isinstance(default, (int, float)):
+        ok, kind = isinstance(value, (int, float, np.number)) and not isinstance(value, bool), "a number"
+    elif isinstance(default, tuple):
+        ok, kind = isinstance(value, (tuple, list, np.ndarray)), "a sequence of numbers"
+    elif isinstance(default, str):
+        ok, kind = isinstance(value, str), "a string"
+    else:
+        return
+    if not ok:
+        raise ValueError(f"kwarg {key!r} of {name} must be {kind}, got {value!r}")
 
 
 def registered_ids() -> list[str]:

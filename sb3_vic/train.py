@@ -5,15 +5,19 @@ Hyperparameters come from the id's entry in the packaged rl_zoo3-style config
 folder ``<log-folder>/<algo>/<env>_<n>/`` receives the TensorBoard events, ``config.yml``
 (the resolved config), ``evaluations.npz`` and ``best_model.zip`` from periodic
 evaluation, and ``final_model.zip`` (plus ``vecnormalize.pkl`` when ``normalize`` is set).
+SIGINT or SIGTERM stops the run cleanly and saves model, replay buffer and normalisation
+statistics atomically in ``checkpoint/``; ``--resume RUN_DIR`` continues from there.
 """
 
 from __future__ import annotations
 
 import argparse
 import difflib
+import os
+import signal
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import gymnasium as gym
 import numpy as np
@@ -21,9 +25,10 @@ import torch
 import yaml
 from stable_baselines3 import DDPG, TD3
 from stable_baselines3.common.base_class import BaseAlgorithm
-from stable_baselines3.common.callbacks import CallbackList, EvalCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList, EvalCallback
 from stable_baselines3.common.env_util import make_vec_env
-from stable_baselines3.common.logger import configure
+from stable_baselines3.common.logger import CSVOutputFormat, Logger, TensorBoardOutputFormat
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
@@ -32,13 +37,15 @@ from sb3_vic.callbacks import ImpedanceLoggerCallback
 from sb3_vic.config import ALGOS, ConfigError, entry_for, load_config, packaged_config, parse_key_values, parse_value
 
 ALGO_CLASSES: dict[str, type[BaseAlgorithm]] = {"ddpg": DDPG, "td3": TD3}
+CHECKPOINT = "checkpoint"  # a run's sub-folder for an interrupted training
 NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m sb3_vic.train", description=__doc__.split("\n")[0])
-    parser.add_argument("--algo", required=True, help=f"one of {', '.join(ALGOS)}")
-    parser.add_argument("--env", required=True, help="an sb3_vic id, e.g. sb3_vic/Hopper-VariableGain-v0")
+    parser.add_argument("--algo", help=f"one of {', '.join(ALGOS)}")
+    parser.add_argument("--env", help="an sb3_vic id, e.g. sb3_vic/Hopper-VariableGain-v0")
+    parser.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run from its checkpoint")
     parser.add_argument("--conf-file", help="rl_zoo3-style YAML (default: the packaged zoo_configs/<algo>.yml)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("-n", "--n-timesteps", type=int, help="overrides the config's n_timesteps")
@@ -66,6 +73,8 @@ def resolve_env_id(name: str) -> str:
 
 def resolve_config(args: argparse.Namespace) -> dict[str, Any]:
     """Everything a run needs, from the flags and the config file; raises ConfigError."""
+    if args.algo is None or args.env is None:
+        raise ConfigError("--algo and --env are required (or --resume RUN_DIR)")
     if args.algo not in ALGOS:
         raise ConfigError(f"unknown algorithm {args.algo!r}; choose one of {', '.join(ALGOS)}")
     env_id = resolve_env_id(args.env)
@@ -112,35 +121,104 @@ def make_envs(config: dict[str, Any], seed: int, n_envs: int) -> VecEnv:
     return make_vec_env(config["env_id"], n_envs=n_envs, seed=seed, env_kwargs=config["env_kwargs"])
 
 
-def train(config: dict[str, Any], log_folder: str | Path, eval_freq: int = 10000, eval_episodes: int = 5,
-          progress_bar: bool = True, device: str = "auto") -> Path:
-    """Run one training described by ``config`` (see :func:`resolve_config`); return the run folder."""
+class StopOnSignal(BaseCallback):
+    """Ends ``learn`` cleanly at the next env step after SIGINT or SIGTERM."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.signal: int | None = None
+
+    def handle(self, signum: int, frame: Any) -> None:
+        self.signal = signum
+
+    def _on_step(self) -> bool:
+        return self.signal is None
+
+
+def atomic_save(path: Path, write: Callable[[Path], None]) -> None:
+    """Write ``path`` through a temporary file in its folder, so it is never half-written."""
+    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    write(tmp)
+    os.replace(tmp, path)
+
+
+def save_checkpoint(model: OffPolicyAlgorithm, run_dir: Path) -> None:
+    """Model, replay buffer and normalisation statistics in ``run_dir/checkpoint/``."""
+    folder = run_dir / CHECKPOINT
+    folder.mkdir(exist_ok=True)
+    atomic_save(folder / "replay_buffer.pkl", model.save_replay_buffer)
+    vec_normalize = model.get_vec_normalize_env()
+    if vec_normalize is not None:
+        atomic_save(folder / "vecnormalize.pkl", lambda p: vec_normalize.save(str(p)))
+    atomic_save(folder / "model.zip", model.save)  # last: its presence marks a complete checkpoint
+
+
+def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_episodes: int = 5,
+          progress_bar: bool = True, device: str = "auto", resume: bool = False) -> bool:
+    """Run (or, with ``resume``, continue) the training ``config`` describes in ``run_dir``.
+
+    Returns True when it ran to ``n_timesteps``; False when a signal stopped it, after it
+    saved a checkpoint that ``resume=True`` continues from.
+    """
     hyperparams = config["hyperparams"]
     n_envs = int(hyperparams.get("n_envs", 1))
     env = make_envs(config, config["seed"], n_envs)
     eval_env = make_envs(config, config["seed"] + 1000, 1)
+    checkpoint = run_dir / CHECKPOINT
     if hyperparams.get("normalize"):
-        normalize_kwargs = hyperparams["normalize"] if isinstance(hyperparams["normalize"], dict) else {}
-        env = VecNormalize(env, **normalize_kwargs)
+        if resume:
+            env = VecNormalize.load(str(checkpoint / "vecnormalize.pkl"), env)
+        else:
+            normalize_kwargs = hyperparams["normalize"] if isinstance(hyperparams["normalize"], dict) else {}
+            env = VecNormalize(env, **normalize_kwargs)
         eval_env = VecNormalize(eval_env, training=False, norm_reward=False)
-    kwargs = algo_kwargs(hyperparams, env.action_space.shape[0])
-    model = ALGO_CLASSES[config["algo"]](env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
+    algo = ALGO_CLASSES[config["algo"]]
+    if resume:
+        model = algo.load(checkpoint / "model.zip", env=env, device=device)
+        model.load_replay_buffer(checkpoint / "replay_buffer.pkl")
+    else:
+        kwargs = algo_kwargs(hyperparams, env.action_space.shape[0])
+        model = algo(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
+        (run_dir / "config.yml").write_text(yaml.safe_dump(_plain(config), sort_keys=False))
+    segment = len(list(run_dir.glob("progress*.csv")))
+    csv_name = "progress.csv" if segment == 0 else f"progress_{segment + 1}.csv"  # earlier segments are kept
+    model.set_logger(Logger(str(run_dir), [CSVOutputFormat(str(run_dir / csv_name)),
+                                           TensorBoardOutputFormat(str(run_dir))]))
 
-    run_dir = next_run_dir(log_folder, config["algo"], config["env_id"])
-    run_dir.mkdir(parents=True)
-    (run_dir / "config.yml").write_text(yaml.safe_dump(_plain(config), sort_keys=False))
-    model.set_logger(configure(str(run_dir), ["csv", "tensorboard"]))
-    callbacks = [ImpedanceLoggerCallback()]
+    stop = StopOnSignal()
+    callbacks: list[BaseCallback] = [ImpedanceLoggerCallback(), stop]
     if eval_freq > 0:
-        callbacks.append(EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=max(eval_freq // n_envs, 1),
-                                      log_path=str(run_dir), best_model_save_path=str(run_dir), verbose=0))
-    model.learn(int(hyperparams["n_timesteps"]), callback=CallbackList(callbacks), progress_bar=progress_bar)
-    model.save(run_dir / "final_model.zip")
-    if isinstance(env, VecNormalize):
-        env.save(str(run_dir / "vecnormalize.pkl"))
+        evaluation = EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=max(eval_freq // n_envs, 1),
+                                  log_path=str(run_dir), best_model_save_path=str(run_dir), verbose=0)
+        if resume and (run_dir / "evaluations.npz").exists():
+            _restore_evaluations(evaluation, run_dir / "evaluations.npz")
+        callbacks.append(evaluation)
+    previous = {sig: signal.signal(sig, stop.handle) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        model.learn(int(hyperparams["n_timesteps"]) - model.num_timesteps, callback=CallbackList(callbacks),
+                    progress_bar=progress_bar, reset_num_timesteps=not resume)
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+    finished = stop.signal is None
+    if finished:
+        atomic_save(run_dir / "final_model.zip", model.save)
+        if isinstance(env, VecNormalize):
+            atomic_save(run_dir / "vecnormalize.pkl", lambda p: env.save(str(p)))
+    else:
+        save_checkpoint(model, run_dir)
     env.close()
     eval_env.close()
-    return run_dir
+    return finished
+
+
+def _restore_evaluations(callback: EvalCallback, path: Path) -> None:
+    """Give a resumed run's EvalCallback the evaluations already saved, so none are lost."""
+    saved = np.load(path)
+    callback.evaluations_timesteps = saved["timesteps"].tolist()
+    callback.evaluations_results = saved["results"].tolist()
+    callback.evaluations_length = saved["ep_lengths"].tolist()
+    callback.best_mean_reward = float(np.max(np.mean(saved["results"], axis=1)))
 
 
 def _plain(value: Any) -> Any:
@@ -157,14 +235,38 @@ def _plain(value: Any) -> Any:
 def main(argv: list[str] | None = None) -> None:
     args = build_parser().parse_args(argv)
     try:
-        config = resolve_config(args)
+        if args.resume:
+            run_dir = Path(args.resume)
+            config = load_run_config(run_dir)
+        else:
+            config = resolve_config(args)
         gym.make(config["env_id"], **config["env_kwargs"]).close()  # fail early on bad env kwargs
+        algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
     except (ConfigError, ValueError, TypeError) as error:
         sys.exit(f"sb3_vic.train: error: {error}")
     if args.num_threads > 0:
         torch.set_num_threads(args.num_threads)
-    run_dir = train(config, args.log_folder, args.eval_freq, args.eval_episodes, not args.no_progress, args.device)
+    if not args.resume:
+        run_dir = next_run_dir(args.log_folder, config["algo"], config["env_id"])
+        run_dir.mkdir(parents=True)
+    finished = train(config, run_dir, args.eval_freq, args.eval_episodes, not args.no_progress, args.device,
+                     resume=bool(args.resume))
+    if not finished:
+        sys.exit(f"interrupted; checkpoint saved in {run_dir / CHECKPOINT}; continue with: "
+                 f"python -m sb3_vic.train --resume {run_dir}")
     print(f"run saved in {run_dir}")
+
+
+def load_run_config(run_dir: Path) -> dict[str, Any]:
+    """The config of an interrupted run, checking it has a complete checkpoint."""
+    if not (run_dir / "config.yml").is_file():
+        raise ConfigError(f"{run_dir} is not a run folder (no config.yml)")
+    if not (run_dir / CHECKPOINT / "model.zip").is_file():
+        done = " (it finished)" if (run_dir / "final_model.zip").exists() else ""
+        raise ConfigError(f"{run_dir} has no checkpoint to resume from{done}")
+    config = yaml.safe_load((run_dir / "config.yml").read_text())
+    resolve_env_id(config["env_id"])
+    return config
 
 
 if __name__ == "__main__":

@@ -20,7 +20,8 @@ class ImpedanceLoggerCallback(BaseCallback):
     - ``impedance/target_error_<j>``: mean ``|q_des - q|`` of joint ``j`` (rad), for
       parametrisations with desired positions;
     - ``impedance/tau_abs_mean_<j>``: mean ``|tau|`` (Nm);
-    - ``contact/peak_force``: the episode's peak contact force (N), where the env reports one.
+    - ``contact/peak_force``: the episode's peak contact force (N), where the env reports one;
+    - ``rollout/diverged_fraction``: the fraction of episodes truncated by a diverged simulation.
     """
 
     def _init_callback(self) -> None:
@@ -37,6 +38,7 @@ class ImpedanceLoggerCallback(BaseCallback):
             if "contact_force" in info:
                 episode["contact_force"].append(info["contact_force"])
             if done:
+                self.logger.record_mean("rollout/diverged_fraction", float(info.get("diverged", False)))
                 self._record(episode)
                 self._episodes[i] = defaultdict(list)
         return True

@@ -38,12 +38,12 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         physics_dt: physics time step, s.
         decimation: physics steps per env step (the command is held that long).
         episode_duration: simulated seconds after which an episode is truncated.
+        divergence_velocity: joint speed (rad/s) beyond which the simulation counts as diverged:
+            the episode is then truncated with ``info["diverged"] = True``.
         render_mode: ``None`` (DIRECT), ``"human"`` (GUI) or ``"rgb_array"`` (offscreen).
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["human", "rgb_array"], "render_fps": 30}
-    #: joint velocity (rad/s) beyond which the simulation is taken to have diverged
-    divergence_velocity: ClassVar[float] = 1000.0
     #: camera for ``rgb_array``: target (m), distance (m), yaw and pitch (deg)
     camera: ClassVar[dict[str, Any]] = {"target": (0.0, 0.0, 0.3), "distance": 1.2, "yaw": 0.0, "pitch": -10.0}
 
@@ -57,6 +57,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         physics_dt: float,
         decimation: int,
         episode_duration: float,
+        divergence_velocity: float = 1000.0,
         render_mode: str | None = None,
     ) -> None:
         if render_mode not in (None, *self.metadata["render_modes"]):
@@ -65,6 +66,9 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             raise ValueError(f"decimation must be an integer >= 1, got {decimation!r}")
         if not np.isfinite(episode_duration) or episode_duration <= 0:
             raise ValueError(f"episode_duration must be a positive number of seconds, got {episode_duration!r}")
+        if not divergence_velocity > 0:
+            raise ValueError(f"divergence_velocity must be > 0 rad/s, got {divergence_velocity!r}")
+        self.divergence_velocity = float(divergence_velocity)
         self.q_low = np.asarray(q_low, dtype=np.float64)
         self.q_high = np.asarray(q_high, dtype=np.float64)
         self.n_joints = self.q_low.shape[0]

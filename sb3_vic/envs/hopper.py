@@ -50,6 +50,7 @@ class HopperEnv(ImpedanceEnv):
         randomize_ground: whether the ground moves; if False it stays at height 0.
         ground_range: ``(low, high)`` ground heights, m.
         ground_change_interval: ``(low, high)`` seconds between ground changes.
+        divergence_velocity: joint speed (rad/s) taken as a diverged simulation (truncates).
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
 
     Example:
@@ -76,6 +77,7 @@ class HopperEnv(ImpedanceEnv):
         impact_weight: float = 1.0,
         impact_threshold: float = 10.0,
         smoothness_weight: float = 0.01,
+        divergence_velocity: float = 1000.0,
         render_mode: str | None = None,
     ) -> None:
         self.ground_range = _ordered_pair("ground_range", ground_range, minimum=-np.inf)
@@ -97,6 +99,7 @@ class HopperEnv(ImpedanceEnv):
             physics_dt=0.001,
             decimation=decimation,
             episode_duration=episode_duration,
+            divergence_velocity=divergence_velocity,
             render_mode=render_mode,
         )
         self.observation_space = spaces.Box(-np.inf, np.inf, (6,), dtype=np.float32)

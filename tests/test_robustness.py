@@ -1,0 +1,191 @@
+"""Bad input, configs that try to run code, divergence, interruption and determinism."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+import yaml
+from stable_baselines3 import TD3
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+from sb3_vic.config import ConfigError, entry_for, load_config, parse_value
+from sb3_vic.train import main
+
+from conftest import rollout
+
+FAST = ["--eval-freq", "-1", "--no-progress", "--hyperparams", "learning_starts:100", "batch_size:32",
+        "--env-kwargs", "episode_duration:0.2"]
+
+
+def cli(*args, **kwargs):
+    return subprocess.run([sys.executable, "-m", "sb3_vic.train", *args], capture_output=True, text=True, **kwargs)
+
+
+# --- bad input ---------------------------------------------------------------------------
+@pytest.mark.parametrize("kwargs, match", [
+    ({"kp": -1.0}, "kp must be finite and > 0"),
+    ({"kp": 0.0}, "kp must be finite and > 0"),
+    ({"decimation": 0}, "decimation must be an integer >= 1"),
+    ({"decimation": "8"}, "'decimation' .* must be a number"),
+    ({"randomize_ground": "yes"}, "must be True or False"),
+    ({"stiffness": 3.0}, "unknown kwarg 'stiffness'"),
+])
+def test_bad_env_kwargs_raise_value_error(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        gym.make("sb3_vic/Hopper-FixedGain-v0", **kwargs)
+
+
+@pytest.mark.parametrize("kp_range", [(10.0, 0.5), (0.0, 10.0), (-1.0, 10.0), (5.0, 5.0)])
+def test_bad_gain_ranges_raise_value_error(kp_range):
+    with pytest.raises(ValueError, match="kp_range"):
+        gym.make("sb3_vic/Hopper-VariableGain-v0", kp_range=kp_range)
+
+
+def test_cli_refuses_a_negative_gain_in_one_line():
+    result = cli("--algo", "td3", "--env", "sb3_vic/Hopper-FixedGain-v0", "--env-kwargs", "kp:-1")
+    assert result.returncode != 0 and "Traceback" not in result.stderr
+    assert result.stderr.strip().splitlines()[-1] == "sb3_vic.train: error: kp must be finite and > 0, got -1"
+
+
+def test_malformed_yaml_names_file_and_line(tmp_path):
+    path = tmp_path / "bad.yml"
+    path.write_text("sb3_vic/Hopper-Torque-v0:\n  n_timesteps: 100\n  gamma: [0.9\n")
+    with pytest.raises(ConfigError, match=rf"malformed YAML in {path}, line \d"):
+        load_config(path)
+    result = cli("--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--conf-file", str(path))
+    assert "Traceback" not in result.stderr and f"malformed YAML in {path}, line" in result.stderr
+
+
+def test_entry_without_n_timesteps_is_refused(tmp_path):
+    path = tmp_path / "c.yml"
+    path.write_text("sb3_vic/Hopper-Torque-v0:\n  gamma: 0.9\n")
+    with pytest.raises(ConfigError, match="lacks n_timesteps"):
+        entry_for(load_config(path), "sb3_vic/Hopper-Torque-v0", path)
+
+
+# --- configs never execute code ------------------------------------------------------------
+def test_zoo_forms_are_accepted():
+    assert parse_value("dict(net_arch=[400, 300])") == {"net_arch": [400, 300]}
+    assert parse_value("dict(net_arch=dict(pi=[64], qf=[64, 64]), activation_fn=nn.Tanh)") == {
+        "net_arch": {"pi": [64], "qf": [64, 64]}, "activation_fn": torch.nn.Tanh}
+    assert parse_value("{'gamma': -0.5, 'n': (1, 'episode')}") == {"gamma": -0.5, "n": (1, "episode")}
+
+
+@pytest.mark.parametrize("text", [
+    "__import__('os').system('touch {marker}')",
+    "dict(a=open('{marker}', 'w'))",
+    "[x for x in ().__class__.__bases__[0].__subclasses__()]",
+    "nn.ReLU.__init__.__globals__",
+    "exec('open(\"{marker}\", \"w\")')",
+    "lambda: 0",
+])
+def test_malicious_strings_are_refused_and_nothing_runs(tmp_path, text):
+    marker = tmp_path / "pwned"
+    with pytest.raises(ConfigError, match="not allowed|cannot parse"):
+        parse_value(text.format(marker=marker))
+    assert not marker.exists()
+
+
+def test_malicious_configs_run_nothing_through_the_cli(tmp_path):
+    marker = tmp_path / "pwned"
+    python_tag = tmp_path / "tag.yml"
+    python_tag.write_text(f"sb3_vic/Hopper-Torque-v0:\n  n_timesteps: !!python/object/apply:os.system "
+                          f"['touch {marker}']\n")
+    kwargs_string = tmp_path / "string.yml"
+    kwargs_string.write_text(f"sb3_vic/Hopper-Torque-v0:\n  n_timesteps: 100\n"
+                             f"  policy_kwargs: \"__import__('os').system('touch {marker}')\"\n")
+    for path in (python_tag, kwargs_string):
+        result = cli("--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--conf-file", str(path),
+                     "-f", str(tmp_path / "logs"), "--no-progress")
+        assert result.returncode != 0 and "Traceback" not in result.stderr, result.stderr
+        assert not marker.exists()
+    hyper = cli("--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams",
+                f"policy_kwargs:__import__('os').system('touch {marker}')", "-f", str(tmp_path / "logs"))
+    assert hyper.returncode != 0 and "not allowed" in hyper.stderr and not marker.exists()
+
+
+# --- divergence ------------------------------------------------------------------------------
+def test_divergence_truncates_with_a_flag_and_training_goes_on(tmp_path):
+    env = gym.make("sb3_vic/Hopper-Torque-v0", divergence_velocity=2.0)
+    _, rewards, infos = rollout(env, np.ones((100, 2)))
+    assert infos[-1]["diverged"] and len(rewards) < 100
+    assert not any(info["diverged"] for info in infos[:-1])
+    main(["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "-n", "300", "-f", str(tmp_path), *FAST,
+          "divergence_velocity:2.0"])
+    run = tmp_path / "td3" / "Hopper-Torque-v0_1"
+    events = EventAccumulator(str(next(run.glob("events.out.tfevents.*"))))
+    events.Reload()
+    assert max(e.value for e in events.Scalars("rollout/diverged_fraction")) > 0
+
+
+# --- interruption ------------------------------------------------------------------------------
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum):
+    proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env",
+                             "sb3_vic/Hopper-VariableGain-v0", "-n", "2000", "-f", str(tmp_path), *FAST],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    run = tmp_path / "td3" / "Hopper-VariableGain-v0_1"
+    deadline = time.time() + 120
+    while time.time() < deadline:  # wait until training has logged a few hundred steps
+        csv = run / "progress.csv"
+        if csv.exists() and len(csv.read_text().splitlines()) > 8:
+            break
+        time.sleep(0.2)
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode != 0 and "Traceback" not in err
+    assert f"continue with: python -m sb3_vic.train --resume {run}" in err
+    checkpoint = run / "checkpoint"
+    assert sorted(p.name for p in checkpoint.iterdir()) == ["model.zip", "replay_buffer.pkl"]  # no temporaries
+    saved = TD3.load(checkpoint / "model.zip")
+    steps = saved.num_timesteps
+    assert 100 < steps < 2000
+    saved.load_replay_buffer(checkpoint / "replay_buffer.pkl")
+    # SB3 counts the env step during which learn() was stopped but does not store its transition
+    assert saved.replay_buffer.size() == steps - 1
+    first_csv = (run / "progress.csv").read_text()
+
+    main(["--resume", str(run), "--no-progress", "--eval-freq", "-1"])
+    final = TD3.load(run / "final_model.zip")
+    assert final.num_timesteps == 2000
+    assert (run / "progress.csv").read_text() == first_csv  # the first segment is kept
+    resumed_steps = [int(float(line.split(",")[header_index(run / "progress_2.csv", "time/total_timesteps")]))
+                     for line in (run / "progress_2.csv").read_text().splitlines()[1:]]
+    assert min(resumed_steps) > steps  # the curves continue where they stopped
+    tb_steps = []
+    for events_file in sorted(run.glob("events.out.tfevents.*")):
+        events = EventAccumulator(str(events_file))
+        events.Reload()
+        tb_steps.append([e.step for e in events.Scalars("rollout/ep_rew_mean")])
+    assert len(tb_steps) == 2 and max(tb_steps[0]) <= steps < min(tb_steps[1])
+
+
+def header_index(csv: Path, column: str) -> int:
+    return csv.read_text().splitlines()[0].split(",").index(column)
+
+
+def test_resume_of_a_finished_run_is_refused(tmp_path):
+    main(["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "-n", "200", "-f", str(tmp_path), *FAST])
+    result = cli("--resume", str(tmp_path / "td3" / "Hopper-Torque-v0_1"))
+    assert result.returncode != 0 and "has no checkpoint to resume from (it finished)" in result.stderr
+
+
+# --- determinism ---------------------------------------------------------------------------------
+def test_same_seed_gives_identical_first_updates(tmp_path):
+    params = []
+    for folder in ("a", "b"):
+        main(["--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-Tracking-v0", "-n", "300", "--seed", "5",
+              "-f", str(tmp_path / folder), *FAST])
+        model = TD3.load(tmp_path / folder / "td3" / "Hopper-VariableGain-Tracking-v0_1" / "final_model.zip")
+        params.append([p.detach().clone() for p in model.policy.parameters()])
+    assert all(torch.equal(a, b) for a, b in zip(*params))
+    initial = TD3("MlpPolicy", gym.make("sb3_vic/Hopper-VariableGain-Tracking-v0"), seed=5,
+                  policy_kwargs={"net_arch": [64, 64]})
+    assert not all(torch.equal(a, b) for a, b in zip(params[0], initial.policy.parameters()))  # it did train
