@@ -126,10 +126,12 @@ def test_divergence_truncates_with_a_flag_and_training_goes_on(tmp_path):
 
 
 # --- interruption ------------------------------------------------------------------------------
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
-def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum):
+@pytest.mark.parametrize("signum, normalize", [(signal.SIGINT, False), (signal.SIGTERM, True)])
+def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normalize):
     proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env",
-                             "sb3_vic/Hopper-VariableGain-v0", "-n", "2000", "-f", str(tmp_path), *FAST],
+                             "sb3_vic/Hopper-VariableGain-v0", "-n", "2000", "-f", str(tmp_path), *FAST[:3],
+                             "--hyperparams", "learning_starts:100", "batch_size:32", f"normalize:{normalize}",
+                             *FAST[-2:]],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     run = tmp_path / "td3" / "Hopper-VariableGain-v0_1"
     deadline = time.time() + 120
@@ -143,7 +145,8 @@ def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum):
     assert proc.returncode != 0 and "Traceback" not in err
     assert f"continue with: python -m sb3_vic.train --resume {run}" in err
     checkpoint = run / "checkpoint"
-    assert sorted(p.name for p in checkpoint.iterdir()) == ["model.zip", "replay_buffer.pkl"]  # no temporaries
+    expected = ["model.zip", "replay_buffer.pkl"] + (["vecnormalize.pkl"] if normalize else [])
+    assert sorted(p.name for p in checkpoint.iterdir()) == expected  # and no temporaries
     saved = TD3.load(checkpoint / "model.zip")
     steps = saved.num_timesteps
     assert 100 < steps < 2000
@@ -154,6 +157,7 @@ def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum):
 
     main(["--resume", str(run), "--no-progress", "--eval-freq", "-1"])
     final = TD3.load(run / "final_model.zip")
+    assert (run / "vecnormalize.pkl").exists() == normalize
     assert final.num_timesteps == 2000
     assert (run / "progress.csv").read_text() == first_csv  # the first segment is kept
     resumed_steps = [int(float(line.split(",")[header_index(run / "progress_2.csv", "time/total_timesteps")]))
