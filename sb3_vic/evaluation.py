@@ -1,4 +1,4 @@
-"""Deterministic rollouts of a trained model and the hopper's gait metrics."""
+"""Deterministic rollouts of a trained model, the hopper's gait metrics and the arm's circle metrics."""
 
 from __future__ import annotations
 
@@ -54,4 +54,15 @@ def hop_metrics(infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
         "jump_height_mean": float(np.mean(heights)) if heights else 0.0,
         "jump_height_max": float(np.max(heights)) if heights else 0.0,
         "peak_force_bw": max(info["contact_force"] for info in infos) / BODY_WEIGHT,
+    }
+
+
+def circle_metrics(infos: list[dict[str, Any]], target_force: float) -> dict[str, float]:
+    """Mean circle error (m), mean |force error| in contact (N) and the fraction of steps out of contact."""
+    contact = np.array([info["in_contact"] for info in infos])
+    forces = np.array([info["ee_force"] for info in infos])
+    return {
+        "circle_error": float(np.mean([info["circle_error"] for info in infos])),
+        "force_error": float(np.mean(np.abs(forces[contact] - target_force))) if contact.any() else float("nan"),
+        "out_of_contact": float(1.0 - contact.mean()),
     }

@@ -233,3 +233,14 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         if getattr(self, "_client", None) is not None and p.isConnected(self._client):
             p.disconnect(self._client)
         self._client = None
+
+
+def ordered_pair(name: str, value: Any, minimum: float) -> tuple[float, float]:
+    """``value`` as ``(low, high)`` floats; ValueError unless finite with ``minimum <= low <= high``."""
+    try:
+        low, high = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a pair (low, high) of numbers, got {value!r}") from None
+    if not (np.isfinite(low) and np.isfinite(high)) or low > high or low < minimum:
+        raise ValueError(f"{name} must be a finite pair with {minimum} <= low <= high, got {value!r}")
+    return low, high

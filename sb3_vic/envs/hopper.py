@@ -9,7 +9,7 @@ import numpy as np
 import pybullet as p
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv
+from sb3_vic.envs.base import ImpedanceEnv, ordered_pair
 
 SEGMENT_LENGTH = 0.16  # m, hip to knee and knee to foot centre
 FOOT_RADIUS = 0.025  # m
@@ -80,8 +80,8 @@ class HopperEnv(ImpedanceEnv):
         divergence_velocity: float = 1000.0,
         render_mode: str | None = None,
     ) -> None:
-        self.ground_range = _ordered_pair("ground_range", ground_range, minimum=-np.inf)
-        self.ground_change_interval = _ordered_pair("ground_change_interval", ground_change_interval, minimum=1e-3)
+        self.ground_range = ordered_pair("ground_range", ground_range, minimum=-np.inf)
+        self.ground_change_interval = ordered_pair("ground_change_interval", ground_change_interval, minimum=1e-3)
         self.randomize_ground = bool(randomize_ground)
         for name, value in (("height_weight", height_weight), ("flight_weight", flight_weight),
                             ("impact_weight", impact_weight), ("impact_threshold", impact_threshold),
@@ -209,12 +209,3 @@ class HopperEnv(ImpedanceEnv):
         return {"ground_height": self.ground_height, "base_height": z - self.ground_height,
                 "contact_force": self._peak_force, "in_contact": bool(self._contacts())}
 
-
-def _ordered_pair(name: str, value: Any, minimum: float) -> tuple[float, float]:
-    try:
-        low, high = (float(v) for v in value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair (low, high) of numbers, got {value!r}") from None
-    if not (np.isfinite(low) and np.isfinite(high)) or low > high or low < minimum:
-        raise ValueError(f"{name} must be a finite pair with {minimum} <= low <= high, got {value!r}")
-    return low, high

@@ -53,6 +53,11 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         robot = self.robot
         return robot.q_low + 0.5 * (a + 1.0) * (robot.q_high - robot.q_low)
 
+    def target_action(self, q_des: np.ndarray) -> np.ndarray:
+        """The inverse of :meth:`joint_targets`, clipped to ``[-1, 1]``."""
+        robot = self.robot
+        return np.clip(2.0 * (np.asarray(q_des) - robot.q_low) / (robot.q_high - robot.q_low) - 1.0, -1.0, 1.0)
+
 
 class TorqueControl(ImpedanceAction):
     """Direct torque: ``tau = a * tau_max``; no desired positions, zero gains.
@@ -111,7 +116,7 @@ class VariableGainPD(ImpedanceAction):
 
     Args:
         kp_range: ``(low, high)`` stiffness, Nm/rad, scalars or per joint, ``0 < low < high``.
-        damping: the ratio ``kd / sqrt(kp)``, >= 0.
+        damping: the ratio ``kd / sqrt(kp)``, >= 0, scalar or per joint.
         scale: ``"log"`` (default) or ``"linear"``.
 
     Example:
@@ -127,7 +132,7 @@ class VariableGainPD(ImpedanceAction):
         self,
         env: gym.Env,
         kp_range: tuple[float, float],
-        damping: float = DEFAULT_DAMPING,
+        damping: float | np.ndarray = DEFAULT_DAMPING,
         scale: str = "log",
     ) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, kp_range=kp_range, damping=damping, scale=scale)
@@ -141,7 +146,7 @@ class VariableGainPD(ImpedanceAction):
         self.kp_high = _per_joint("kp_range high", high, n, positive=True)
         if np.any(self.kp_low >= self.kp_high):
             raise ValueError(f"kp_range must have low < high, got {kp_range!r}")
-        self.damping = float(_per_joint("damping", damping, 1, positive=False)[0])
+        self.damping = _per_joint("damping", damping, n, positive=False)
         if scale not in ("log", "linear"):
             raise ValueError(f"scale must be 'log' or 'linear', got {scale!r}")
         self.scale = scale
@@ -152,6 +157,15 @@ class VariableGainPD(ImpedanceAction):
         if self.scale == "log":
             return self.kp_low * (self.kp_high / self.kp_low) ** u
         return self.kp_low + u * (self.kp_high - self.kp_low)
+
+    def stiffness_action(self, kp: np.ndarray) -> np.ndarray:
+        """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
+        kp = np.clip(kp, self.kp_low, self.kp_high)
+        if self.scale == "log":
+            u = np.log(kp / self.kp_low) / np.log(self.kp_high / self.kp_low)
+        else:
+            u = (kp - self.kp_low) / (self.kp_high - self.kp_low)
+        return 2.0 * u - 1.0
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         n = self.robot.n_joints

@@ -1,0 +1,230 @@
+"""A 7-DOF KUKA arm drawing a circle on a table with a force target (Bogdanovic et al. 2020, section V)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pybullet as p
+import pybullet_data
+from gymnasium import spaces
+
+from sb3_vic.envs.base import ImpedanceEnv, ordered_pair
+
+# KUKA LWR 4+ limits, applied to pybullet's kuka_iiwa model.
+LWR_JOINT_LIMITS = np.deg2rad([170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 170.0])  # rad, symmetric
+LWR_TORQUE_LIMITS = np.array([176.0, 176.0, 100.0, 100.0, 100.0, 38.0, 38.0])  # Nm
+LWR_VELOCITY_LIMITS = np.deg2rad([110.0, 110.0, 128.0, 128.0, 204.0, 184.0, 184.0])  # rad/s
+
+BASE_HEIGHT = 0.5  # m, the arm stands on a pedestal so that 0.8-1.0 m tables are in reach
+HOME = np.array([0.0, 0.6, 0.0, -1.4, 0.0, 1.1, 0.0])  # rad: the tool points down over the table
+TOOL_OFFSET = 0.045  # m, from the last link's frame to the tool tip, along the link's z axis
+TABLE_HALF_EXTENTS = (0.3, 0.4, 0.02)  # m
+TABLE_CENTER_XY = (0.6, 0.0)  # m
+DEFAULT_TARGET_FORCE = 5.0  # N
+
+#: the six circles (centre x, centre y, radius; m) of the ``circle`` kwarg
+CIRCLES = ((0.55, 0.0, 0.10), (0.65, 0.0, 0.10), (0.60, 0.10, 0.08),
+           (0.60, -0.10, 0.08), (0.55, 0.08, 0.12), (0.65, -0.08, 0.12))
+
+#: per-joint ``kd / sqrt(kp)`` for critical damping, 2 sqrt(M_jj) at HOME (kg m^2 diagonal of
+#: the mass matrix: 1.63, 2.27, 0.53, 0.52, 0.018, 0.011, 0.0006)
+KUKA_DAMPING = (2.5, 3.0, 1.5, 1.5, 0.27, 0.2, 0.05)
+#: default fixed stiffness per joint, Nm/rad; the variable range is 1/10 to 2x of it
+KUKA_KP = (300.0, 300.0, 150.0, 150.0, 50.0, 30.0, 10.0)
+
+
+class KukaCircleEnv(ImpedanceEnv):
+    """A fixed-base 7-DOF KUKA arm whose tool must circle on a table while pressing down.
+
+    Physics runs at 500 Hz with gravity compensated (``calculateInverseDynamics`` at zero
+    velocity and acceleration) inside the law under every parametrisation; the command is
+    held for ``decimation`` steps (10: a 50 Hz policy). Joint, torque and velocity limits are
+    the LWR 4+'s, applied to pybullet's ``kuka_iiwa`` model.
+
+    Observation (15,): 7 joint positions (rad), 7 joint velocities (rad/s), and the normal
+    force the tool measures from the table (N).
+
+    Reward terms per env step (``info["reward_terms"]``), each zero at its ideal:
+
+    - ``distance``: ``-distance_weight * d``, ``d`` the tool tip's distance to the closest
+      point of the circle (m);
+    - ``velocity``: ``-velocity_weight * ||v - v_des||``, ``v_des`` the tangential velocity of
+      constant angular velocity ``angular_velocity`` at that point (m/s);
+    - ``orientation``: ``-orientation_weight * (1 - cos a)``, ``a`` the tool axis's angle to
+      straight down;
+    - ``contact``: ``contact_bonus`` while the tool touches the table;
+    - ``force``: ``-force_weight * min(|F - F*| / F*, 2)`` on the measured normal force ``F``
+      against ``target_force`` ``F*`` (so ``-force_weight`` when out of contact);
+    - ``link_contact``: ``-link_contact_penalty`` while any other link touches the table.
+
+    Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
+    (m), ``friction_range`` (Coulomb coefficient) and ``stiffness_range`` (N/m; the contact
+    damping is set to ``2 sqrt(k * 1 kg)``). Left at None, the table is 0.9 m high, friction
+    0.5 and rigid (``info["table_stiffness"]`` is then ``inf``).
+
+    Args:
+        circle: which of the six ``CIRCLES`` to draw (0-5).
+        target_force: desired normal force, N.
+        angular_velocity: of the tool around the circle, rad/s (counter-clockwise > 0).
+        decimation: physics steps per env step.
+        episode_duration: s.
+        render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
+    """
+
+    camera = {"target": (0.55, 0.0, 0.85), "distance": 1.6, "yaw": 50.0, "pitch": -30.0}
+
+    def __init__(
+        self,
+        circle: int = 0,
+        target_force: float = DEFAULT_TARGET_FORCE,
+        angular_velocity: float = np.pi / 2,
+        table_height_range: tuple[float, float] | None = None,
+        friction_range: tuple[float, float] | None = None,
+        stiffness_range: tuple[float, float] | None = None,
+        decimation: int = 10,
+        episode_duration: float = 5.0,
+        distance_weight: float = 10.0,
+        velocity_weight: float = 1.0,
+        orientation_weight: float = 1.0,
+        contact_bonus: float = 1.0,
+        force_weight: float = 1.0,
+        link_contact_penalty: float = 5.0,
+        divergence_velocity: float = 1000.0,
+        render_mode: str | None = None,
+    ) -> None:
+        if isinstance(circle, bool) or circle not in range(len(CIRCLES)):
+            raise ValueError(f"circle must be one of 0-{len(CIRCLES) - 1}, got {circle!r}")
+        if not (np.isfinite(target_force) and target_force > 0):
+            raise ValueError(f"target_force must be a positive number of newtons, got {target_force!r}")
+        if not np.isfinite(angular_velocity):
+            raise ValueError(f"angular_velocity must be finite, got {angular_velocity!r}")
+        ranges = {"table_height_range": (table_height_range, 0.5), "friction_range": (friction_range, 0.0),
+                  "stiffness_range": (stiffness_range, 1e-6)}
+        self.ranges = {name: None if value is None else ordered_pair(name, value, minimum)
+                       for name, (value, minimum) in ranges.items()}
+        if sum(r is not None for r in self.ranges.values()) > 1:
+            raise ValueError("set at most one of table_height_range, friction_range and stiffness_range")
+        weights = {"distance": distance_weight, "velocity": velocity_weight, "orientation": orientation_weight,
+                   "contact": contact_bonus, "force": force_weight, "link_contact": link_contact_penalty}
+        for name, value in weights.items():
+            if not (np.isfinite(value) and value >= 0):
+                raise ValueError(f"the {name} weight must be a finite number >= 0, got {value!r}")
+        self.weights = {k: float(v) for k, v in weights.items()}
+        self.circle = CIRCLES[circle]
+        self.target_force = float(target_force)
+        self.angular_velocity = float(angular_velocity)
+        super().__init__(q_low=-LWR_JOINT_LIMITS, q_high=LWR_JOINT_LIMITS, tau_max=LWR_TORQUE_LIMITS,
+                         max_joint_velocity=None, physics_dt=0.002, decimation=decimation,
+                         episode_duration=episode_duration, divergence_velocity=divergence_velocity,
+                         render_mode=render_mode)
+        self.observation_space = spaces.Box(-np.inf, np.inf, (15,), dtype=np.float32)
+
+    # --- world --------------------------------------------------------------------------
+    def _build_world(self) -> tuple[int, list[int]]:
+        cid = self._client
+        robot = p.loadURDF(f"{pybullet_data.getDataPath()}/kuka_iiwa/model.urdf", basePosition=(0, 0, BASE_HEIGHT),
+                           useFixedBase=True, physicsClientId=cid)
+        joint_ids = list(range(7))
+        p.setJointMotorControlArray(robot, joint_ids, p.VELOCITY_CONTROL, forces=[0.0] * 7, physicsClientId=cid)
+        for j in joint_ids:
+            p.changeDynamics(robot, j, jointLowerLimit=-LWR_JOINT_LIMITS[j], jointUpperLimit=LWR_JOINT_LIMITS[j],
+                             maxJointVelocity=LWR_VELOCITY_LIMITS[j], physicsClientId=cid)
+        shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=TABLE_HALF_EXTENTS, physicsClientId=cid)
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=TABLE_HALF_EXTENTS, rgbaColor=(0.6, 0.45, 0.3, 1.0),
+                                     physicsClientId=cid)
+        self._table = p.createMultiBody(0.0, shape, visual, physicsClientId=cid)
+        self._tool = joint_ids[-1]
+        self._zeros = [0.0] * 7
+        self._force = 0.0
+        self._other_contact = False
+        self.table_height, self.table_friction, self.table_stiffness = 0.9, 0.5, np.inf
+        return robot, joint_ids
+
+    def _reset_world(self) -> None:
+        rng, cid = self.np_random, self._client
+        draw = {name: None if r is None else float(rng.uniform(*r)) for name, r in self.ranges.items()}
+        self.table_height = draw["table_height_range"] or 0.9
+        self.table_friction = 0.5 if draw["friction_range"] is None else draw["friction_range"]
+        self.table_stiffness = np.inf if draw["stiffness_range"] is None else draw["stiffness_range"]
+        p.resetBasePositionAndOrientation(self._table, (*TABLE_CENTER_XY, self.table_height - TABLE_HALF_EXTENTS[2]),
+                                          (0, 0, 0, 1), physicsClientId=cid)
+        dynamics: dict[str, float] = {"lateralFriction": self.table_friction}
+        if np.isfinite(self.table_stiffness):
+            dynamics.update(contactStiffness=self.table_stiffness, contactDamping=2.0 * np.sqrt(self.table_stiffness))
+        p.changeDynamics(self._table, -1, physicsClientId=cid, **dynamics)
+        for _ in range(100):  # a random configuration with the tool above the table and no contact
+            q = np.clip(HOME + rng.uniform(-0.3, 0.3, 7), -LWR_JOINT_LIMITS, LWR_JOINT_LIMITS)
+            for joint, value in zip(self.joint_ids, q):
+                p.resetJointState(self.robot, joint, value, 0.0, physicsClientId=cid)
+            p.performCollisionDetection(physicsClientId=cid)
+            clearance = self.tool_pose()[0][2] - self.table_height
+            if 0.03 < clearance < 0.25 and not p.getContactPoints(self.robot, self._table, physicsClientId=cid):
+                break
+        self._measure_contacts()
+
+    # --- kinematics and contact ---------------------------------------------------------
+    def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Tool tip position (m, world frame, shape ``(3,)``) and tool axis (unit vector)."""
+        state = p.getLinkState(self.robot, self._tool, computeForwardKinematics=True, physicsClientId=self._client)
+        axis = np.array(p.getMatrixFromQuaternion(state[5])).reshape(3, 3)[:, 2]
+        return np.array(state[4]) + TOOL_OFFSET * axis, axis
+
+    def tool_velocity(self) -> np.ndarray:
+        """Linear velocity of the last link, m/s, shape ``(3,)``."""
+        state = p.getLinkState(self.robot, self._tool, computeLinkVelocity=True, physicsClientId=self._client)
+        return np.array(state[6])
+
+    def closest_circle_point(self, position: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The circle's point closest to ``position`` (m) and the desired velocity there (m/s)."""
+        cx, cy, radius = self.circle
+        offset = np.array([position[0] - cx, position[1] - cy])
+        norm = np.linalg.norm(offset)
+        direction = offset / norm if norm > 1e-9 else np.array([1.0, 0.0])
+        point = np.array([cx + radius * direction[0], cy + radius * direction[1], self.table_height])
+        tangent = np.array([-direction[1], direction[0], 0.0])
+        return point, self.angular_velocity * radius * tangent
+
+    def _measure_contacts(self) -> None:
+        self._force, self._other_contact = 0.0, False
+        for contact in p.getContactPoints(self.robot, self._table, physicsClientId=self._client):
+            if contact[3] == self._tool:
+                self._force += contact[9]
+            else:
+                self._other_contact = True
+
+    def _feedforward_torque(self, q: np.ndarray) -> np.ndarray:
+        return np.array(p.calculateInverseDynamics(self.robot, q.tolist(), self._zeros, self._zeros,
+                                                   physicsClientId=self._client))
+
+    def _after_physics_step(self, substep: int) -> None:
+        if substep == self.decimation - 1:
+            self._measure_contacts()
+
+    # --- observation and reward ---------------------------------------------------------
+    def _observe(self) -> np.ndarray:
+        q, dq = self.joint_state()
+        return np.concatenate([q, dq, [self._force]]).astype(np.float32)
+
+    def _reward_terms(self) -> dict[str, float]:
+        w = self.weights
+        tip, axis = self.tool_pose()
+        point, v_des = self.closest_circle_point(tip)
+        in_contact = self._force > 0.0
+        force_error = min(abs(self._force - self.target_force) / self.target_force, 2.0)
+        return {
+            "distance": -w["distance"] * float(np.linalg.norm(tip - point)),
+            "velocity": -w["velocity"] * float(np.linalg.norm(self.tool_velocity() - v_des)),
+            "orientation": -w["orientation"] * float(1.0 + axis[2]),  # 1 - cos(angle to straight down)
+            "contact": w["contact"] * float(in_contact),
+            "force": -w["force"] * force_error,
+            "link_contact": -w["link_contact"] * float(self._other_contact),
+        }
+
+    def _step_info(self) -> dict[str, Any]:
+        tip, _ = self.tool_pose()
+        point, _ = self.closest_circle_point(tip)
+        return {"table_height": self.table_height, "table_friction": self.table_friction,
+                "table_stiffness": self.table_stiffness, "ee_force": self._force,
+                "ee_position": tip, "circle_error": float(np.linalg.norm(tip - point)),
+                "in_contact": self._force > 0.0, "link_contact": self._other_contact}

@@ -1,0 +1,124 @@
+"""A scripted (not learned) circle-drawing controller for the KUKA task, through the variable-gain command.
+
+    python -m sb3_vic.scripted --env sb3_vic/KukaCircleHeight-VariableGain-v0 --episodes 5
+
+Each env step it aims the tool tip a little ahead along the circle, below the table surface
+by a depth that an integral loop on the measured force adjusts until the normal force is on
+target; inverse kinematics turns that point (tool pointing down) into joint targets, sent
+with fixed stiffness through :class:`~sb3_vic.wrappers.VariableGainPD`. It shows the task is
+solvable and sets the reward's scale.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import pybullet as p
+
+import sb3_vic  # noqa: F401  (registers the ids)
+from sb3_vic.config import ConfigError, parse_key_values
+from sb3_vic.evaluation import circle_metrics
+from sb3_vic.envs.kuka_circle import HOME, LWR_JOINT_LIMITS, TOOL_OFFSET, KukaCircleEnv
+from sb3_vic.wrappers import VariableGainPD
+
+DOWN = (1.0, 0.0, 0.0, 0.0)  # quaternion (x, y, z, w): the tool's z axis pointing straight down
+
+
+class CircleController:
+    """Maps the env's state to a ``VariableGainPD`` action that draws the circle with the target force.
+
+    Args:
+        env: a ``KukaCircle*-VariableGain-v0`` env (any wrappers around it).
+        hover_height: if set, hover this far (m) above the table instead of pressing.
+        lookahead: how far ahead along the circle the target leads, s.
+        force_gain: integral gain of the depth loop, m per N s.
+        stiffness_scale: joint stiffness as a fraction of the range, log scale 0-1.
+    """
+
+    def __init__(self, env: gym.Env, hover_height: float | None = None, lookahead: float = 0.15,
+                 force_gain: float = 0.02, stiffness_scale: float = 0.6) -> None:
+        control = env
+        while isinstance(control, gym.Wrapper) and not isinstance(control, VariableGainPD):
+            control = control.env
+        if not isinstance(control, VariableGainPD) or not isinstance(env.unwrapped, KukaCircleEnv):
+            raise TypeError("CircleController drives a KukaCircle env through VariableGainPD "
+                            "(an id like sb3_vic/KukaCircle-VariableGain-v0)")
+        self.control: VariableGainPD = control
+        self.robot: KukaCircleEnv = env.unwrapped
+        self.hover_height, self.lookahead, self.force_gain = hover_height, lookahead, force_gain
+        self.gain_action = np.full(self.robot.n_joints, 2.0 * stiffness_scale - 1.0)
+        self.depth = 0.0
+
+    def reset(self) -> None:
+        self.depth = 0.0
+
+    def __call__(self) -> np.ndarray:
+        """The action for the env's current state, shape ``(2 * 7,)``."""
+        robot = self.robot
+        tip, _ = robot.tool_pose()
+        cx, cy, radius = robot.circle
+        angle = np.arctan2(tip[1] - cy, tip[0] - cx) + robot.angular_velocity * self.lookahead
+        if self.hover_height is not None:
+            z = robot.table_height + self.hover_height
+        else:
+            if robot._force > 0.0:
+                self.depth += self.force_gain * (robot.target_force - robot._force) * robot.dt
+            else:  # not yet in contact: reach down
+                self.depth += 0.05 * robot.dt
+            self.depth = float(np.clip(self.depth, -0.02, 0.08))
+            z = robot.table_height - self.depth
+        target = np.array([cx + radius * np.cos(angle), cy + radius * np.sin(angle), z])
+        flange = target + np.array([0.0, 0.0, TOOL_OFFSET])  # the link frame sits above the tip
+        q_des = p.calculateInverseKinematics(
+            robot.robot, robot.joint_ids[-1], flange.tolist(), DOWN, lowerLimits=(-LWR_JOINT_LIMITS).tolist(),
+            upperLimits=LWR_JOINT_LIMITS.tolist(), jointRanges=(2 * LWR_JOINT_LIMITS).tolist(),
+            restPoses=HOME.tolist(), maxNumIterations=50, physicsClientId=robot._client)
+        return np.concatenate([self.control.target_action(np.array(q_des)), self.gain_action]).astype(np.float32)
+
+
+def run_episode(env_id: str, seed: int, env_kwargs: dict[str, Any] | None = None,
+                hover_height: float | None = None) -> tuple[float, list[dict[str, Any]]]:
+    """One episode of the scripted controller: its return and each step's ``info``."""
+    env = gym.make(env_id, **(env_kwargs or {}))
+    controller = CircleController(env, hover_height=hover_height)
+    env.reset(seed=seed)
+    controller.reset()
+    episode_return, infos, done = 0.0, [], False
+    while not done:
+        _, reward, terminated, truncated, info = env.step(controller())
+        episode_return += float(reward)
+        infos.append(info)
+        done = terminated or truncated
+    env.close()
+    return episode_return, infos
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m sb3_vic.scripted", description=__doc__.split("\n")[0])
+    parser.add_argument("--env", default="sb3_vic/KukaCircle-VariableGain-v0")
+    parser.add_argument("--episodes", type=int, default=5)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--env-kwargs", nargs="+", metavar="KEY:VALUE")
+    parser.add_argument("--hover", type=float, metavar="M", help="hover this far above the table instead")
+    args = parser.parse_args(argv)
+    try:
+        env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
+        CircleController(gym.make(args.env, **env_kwargs), hover_height=args.hover)
+    except (ConfigError, ValueError, TypeError, gym.error.Error) as error:
+        sys.exit(f"sb3_vic.scripted: error: {error}")
+    print("| episode seed | return | circle error (m) | mean abs force error (N) | out of contact |")
+    print("|---|---|---|---|---|")
+    for episode in range(args.episodes):
+        seed = args.seed + episode
+        episode_return, infos = run_episode(args.env, seed, env_kwargs, args.hover)
+        m = circle_metrics(infos, gym.make(args.env, **env_kwargs).unwrapped.target_force)
+        print(f"| {seed} | {episode_return:.1f} | {m['circle_error']:.4f} | {m['force_error']:.2f} | "
+              f"{m['out_of_contact']:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
