@@ -1,0 +1,182 @@
+"""The KUKA circle task: gravity compensation, force sensing, table uncertainty, reward terms."""
+
+import gymnasium as gym
+import numpy as np
+import pybullet as p
+import pytest
+
+from sb3_vic.envs import KukaCircleEnv
+from sb3_vic.envs.kuka_circle import HOME, KUKA_DAMPING, LWR_JOINT_LIMITS, TOOL_OFFSET
+from sb3_vic.scripted import DOWN, run_episode
+
+from conftest import rollout
+
+KUKA_IDS = [i for i in __import__("sb3_vic").registered_ids() if "Kuka" in i]
+
+
+def set_joints(env, q):
+    for joint, value in zip(env.joint_ids, q):
+        p.resetJointState(env.robot, joint, value, 0.0, physicsClientId=env._client)
+
+
+def configuration_at(env, tip):
+    """Joint positions putting the tool tip at ``tip`` (m), pointing down (by IK)."""
+    set_joints(env, HOME)
+    for _ in range(5):
+        q = p.calculateInverseKinematics(env.robot, env.joint_ids[-1], (tip + [0, 0, TOOL_OFFSET]).tolist(), DOWN,
+                                         restPoses=HOME.tolist(), maxNumIterations=200,
+                                         physicsClientId=env._client)
+        set_joints(env, q)
+    return np.array(q)
+
+
+def press(env, force, seconds=1.0):
+    """Hold the tool on the table surface and push it down with ``force`` (N) through J^T F."""
+    cx, cy, radius = env.circle
+    q_surface = configuration_at(env, np.array([cx + radius, cy, env.table_height + 0.001]))
+    kp = np.full(7, 20.0)
+    info = None
+    for _ in range(int(seconds / env.dt)):
+        q = env.joint_state()[0]
+        jacobian, _ = p.calculateJacobian(env.robot, env.joint_ids[-1], [0, 0, TOOL_OFFSET], q.tolist(), [0.0] * 7,
+                                          [0.0] * 7, physicsClientId=env._client)
+        tau_ff = np.array(jacobian).T @ np.array([0.0, 0.0, -force])
+        info = env.step({"q_des": q_surface, "kp": kp, "kd": np.array(KUKA_DAMPING) * np.sqrt(kp), "tau_ff": tau_ff})[4]
+    return info
+
+
+def test_gravity_compensation_holds_a_pose_with_zero_torque():
+    env = gym.make("sb3_vic/KukaCircle-Torque-v0")
+    env.reset(seed=0)
+    robot = env.unwrapped
+    set_joints(robot, HOME + np.array([0.3, -0.3, 0.2, 0.2, 0.2, -0.2, 0.2]))  # clear of the table
+    q0 = robot.joint_state()[0]
+    for _ in range(int(1.0 / robot.dt)):
+        info = env.step(np.zeros(7))[4]
+        assert not info["in_contact"] and not info["link_contact"]
+    assert abs(info["tau"][1]) > 10.0  # the feedforward term carries the arm at the shoulder (Nm)
+    assert np.max(np.abs(robot.joint_state()[0] - q0)) < 1e-3  # rad of drift over 1 s
+
+
+@pytest.mark.parametrize("force", [5.0, 15.0])
+def test_measured_normal_force_matches_the_applied_force(force):
+    env = KukaCircleEnv()
+    env.reset(seed=0)
+    info = press(env, force)
+    assert info["in_contact"] and not info["link_contact"]
+    assert info["ee_force"] == pytest.approx(force, rel=0.10)
+
+
+def test_table_stiffness_sets_penetration():
+    """pybullet applies the table's stiffness k (N/m) at each contact point: F_i = k * depth_i."""
+    depth = {}
+    for k in (100.0, 400.0):
+        env = KukaCircleEnv(stiffness_range=(k, k))
+        env.reset(seed=0)
+        info = press(env, 10.0, seconds=2.0)
+        assert info["table_stiffness"] == k
+        points = p.getContactPoints(env.robot, env._table, physicsClientId=env._client)
+        for point in points:
+            assert point[9] == pytest.approx(-k * point[8], rel=0.1)  # normal force = k * penetration
+        assert sum(point[9] for point in points) == pytest.approx(info["ee_force"])
+        depth[k] = env.table_height - info["ee_position"][2]
+    assert depth[100.0] == pytest.approx(4.0 * depth[400.0], rel=0.3)  # a 4x softer table, ~4x deeper
+    rigid = KukaCircleEnv()
+    rigid.reset(seed=0)
+    assert rigid.table_height - press(rigid, 10.0)["ee_position"][2] < 0.002
+
+
+@pytest.mark.parametrize("kind, key, low, high", [
+    ("table_height_range", "table_height", 0.8, 1.0),
+    ("friction_range", "table_friction", 0.0, 1.0),
+    ("stiffness_range", "table_stiffness", 50.0, 500.0),
+])
+def test_each_randomisation_stays_in_range_and_varies_across_resets(kind, key, low, high):
+    env = KukaCircleEnv(**{kind: (low, high)})
+    values = []
+    for seed in range(12):
+        _, info = env.reset(seed=seed)
+        values.append(info[key])
+        step_info = env.step({"q_des": np.zeros(7), "kp": np.zeros(7), "kd": np.zeros(7), "tau_ff": np.zeros(7)})[4]
+        assert step_info[key] == info[key]
+        nominal = {"table_height": 0.9, "table_friction": 0.5, "table_stiffness": np.inf}
+        assert all(info[k] == v for k, v in nominal.items() if k != key)  # one kind at a time
+    assert all(low <= v <= high for v in values) and len(set(values)) == len(values)
+    assert KukaCircleEnv().reset(seed=0)[1][key] == {"table_height": 0.9, "table_friction": 0.5,
+                                                     "table_stiffness": np.inf}[key]
+
+
+def test_initial_configuration_is_random_and_clear_of_the_table():
+    env = KukaCircleEnv(table_height_range=(0.8, 1.0))
+    starts = []
+    for seed in range(10):
+        obs, info = env.reset(seed=seed)
+        starts.append(obs[:7])
+        assert not info["in_contact"] and not info["link_contact"]
+        assert info["ee_position"][2] > info["table_height"] + 0.03
+        assert np.all(np.abs(obs[:7]) <= LWR_JOINT_LIMITS)
+    assert np.min(np.std(starts, axis=0)) > 0.05
+
+
+def test_reward_zero_points():
+    env = KukaCircleEnv()
+    env.reset(seed=0)
+    cx, cy, radius = env.circle
+    configuration_at(env, np.array([cx, cy + radius, env.table_height]))
+    terms = env._reward_terms()
+    assert terms["distance"] == pytest.approx(0.0, abs=0.01)  # on the circle (to IK accuracy)
+    assert terms["orientation"] == pytest.approx(0.0, abs=1e-3)  # pointing down
+    assert terms["velocity"] == pytest.approx(-env.angular_velocity * radius, rel=1e-3)  # at rest, should move
+    assert terms["force"] == -1.0 and terms["contact"] == 0.0  # no contact yet: the whole force error
+    env._force = env.target_force
+    terms = env._reward_terms()
+    assert terms["force"] == 0.0 and terms["contact"] == 1.0
+    configuration_at(env, np.array([cx, cy + radius, env.table_height + 0.05]))
+    assert env._reward_terms()["distance"] == pytest.approx(-10.0 * 0.05, rel=0.05)
+
+
+def test_reward_signs_and_scripted_beats_random_and_hovering():
+    scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
+    hovering, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, hover_height=0.05)
+    random_env = gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0")
+    _, random_rewards, random_infos = rollout(random_env, np.random.default_rng(0).uniform(-1, 1, (250, 14)))
+    for info in infos + random_infos:
+        t = info["reward_terms"]
+        assert t["contact"] >= 0 and all(t[k] <= 0 for k in t if k != "contact")
+    assert scripted > 50 and scripted > hovering + 200 and scripted > random_rewards.sum() + 1000
+
+
+def test_other_link_contact_penalty_fires():
+    env = KukaCircleEnv()
+    env.reset(seed=0)
+    q = HOME.copy()
+    q[1] += 0.3  # lean into the table: the forearm and wrist go through it
+    set_joints(env, q)
+    info = env.step({"q_des": q, "kp": np.full(7, 100.0), "kd": np.array(KUKA_DAMPING) * 10.0,
+                     "tau_ff": np.zeros(7)})[4]
+    assert info["link_contact"] and info["reward_terms"]["link_contact"] == -5.0
+    env.reset(seed=0)
+    info = press(env, 5.0, seconds=0.2)  # the tool alone on the table: no penalty
+    assert info["in_contact"] and not info["link_contact"] and info["reward_terms"]["link_contact"] == 0.0
+
+
+def test_observation_and_circle_presets():
+    env = KukaCircleEnv(circle=3)
+    obs, _ = env.reset(seed=0)
+    info = env.step({"q_des": np.zeros(7), "kp": np.zeros(7), "kd": np.zeros(7), "tau_ff": np.zeros(7)})[4]
+    obs = env._observe()
+    q, dq = env.joint_state()
+    np.testing.assert_allclose(obs, np.concatenate([q, dq, [info["ee_force"]]]).astype(np.float32))
+    assert len({KukaCircleEnv(circle=c).circle for c in range(6)}) == 6
+    with pytest.raises(ValueError, match="circle must be one of 0-5"):
+        KukaCircleEnv(circle=6)
+    with pytest.raises(ValueError, match="at most one"):
+        KukaCircleEnv(table_height_range=(0.8, 1.0), friction_range=(0.0, 1.0))
+
+
+@pytest.mark.parametrize("env_id", KUKA_IDS)
+def test_kuka_ids_pass_check_env(env_id):
+    from stable_baselines3.common.env_checker import check_env
+    env = gym.make(env_id)
+    assert env.observation_space.shape == (15,)
+    check_env(env, warn=True)
