@@ -23,8 +23,7 @@ from pathlib import Path
 import numpy as np
 from stable_baselines3 import TD3
 
-from sb3_vic.envs.kuka_circle import DEFAULT_TARGET_FORCE
-from sb3_vic.evaluation import circle_metrics, hop_metrics, rollout
+from sb3_vic.evaluation import episode_metrics, rollout
 
 CONTROLS = ("VariableGain", "FixedGain", "Torque")
 COLUMNS = {  # metric key -> (column title, format)
@@ -56,9 +55,7 @@ def evaluate(run_dir: Path, task: str, control: str, seed: int, eval_seeds: list
     rows = []
     for eval_seed in eval_seeds:
         env_id = f"sb3_vic/{task}-{control}-v0"
-        episode_return, infos, dt = rollout(model, env_id, eval_seed, env_kwargs(task, seed))
-        metrics = hop_metrics(infos, dt) if task == "Hopper" else circle_metrics(infos, DEFAULT_TARGET_FORCE)
-        rows.append({"return": episode_return, **metrics})
+        rows.append(episode_metrics(rollout(model, env_id, eval_seed, env_kwargs(task, seed))))
     return {key: float(np.mean([row[key] for row in rows])) for key in rows[0]}
 
 

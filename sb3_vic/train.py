@@ -33,7 +33,7 @@ from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckA
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 import sb3_vic
-from sb3_vic.callbacks import ImpedanceLoggerCallback
+from sb3_vic.callbacks import ImpedanceFigureCallback, ImpedanceLoggerCallback
 from sb3_vic.config import ALGOS, ConfigError, entry_for, load_config, packaged_config, parse_key_values, parse_value
 
 ALGO_CLASSES: dict[str, type[BaseAlgorithm]] = {"ddpg": DDPG, "td3": TD3}
@@ -188,8 +188,10 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
     stop = StopOnSignal()
     callbacks: list[BaseCallback] = [ImpedanceLoggerCallback(), stop]
     if eval_freq > 0:
+        figures = ImpedanceFigureCallback(config["env_id"], config["env_kwargs"], seed=config["seed"] + 2000)
         evaluation = EvalCallback(eval_env, n_eval_episodes=eval_episodes, eval_freq=max(eval_freq // n_envs, 1),
-                                  log_path=str(run_dir), best_model_save_path=str(run_dir), verbose=0)
+                                  log_path=str(run_dir), best_model_save_path=str(run_dir), verbose=0,
+                                  callback_after_eval=figures)
         if resume and (run_dir / "evaluations.npz").exists():
             _restore_evaluations(evaluation, run_dir / "evaluations.npz")
         callbacks.append(evaluation)

@@ -1,0 +1,50 @@
+"""TensorBoard figures and histograms of the policy's impedance profile, at each evaluation."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.logger import Figure
+
+from sb3_vic import plots
+from sb3_vic.evaluation import rollout
+
+TEXT_FORMATS = ("stdout", "log", "json", "csv")  # a figure or histogram goes to TensorBoard only
+
+
+class ImpedanceFigureCallback(BaseCallback):
+    """Rolls out the current policy once (deterministic) and logs what it does.
+
+    Meant as ``EvalCallback(callback_after_eval=...)``. It logs ``eval/impedance_profile``
+    (q, q_des, Kp and tau per joint; hopper) or ``eval/table_force`` (normal force against the
+    target; arm) as an image, and per-joint histograms ``eval/kp_<j>`` and ``eval/q_des_<j>``
+    of the episode's gains (Nm/rad) and targets (rad).
+
+    Args:
+        env_id: the id to roll out (a fresh env each time).
+        env_kwargs: its kwargs.
+        seed: the episode's seed, the same at every evaluation so profiles compare.
+    """
+
+    def __init__(self, env_id: str, env_kwargs: dict[str, Any] | None = None, seed: int = 0) -> None:
+        super().__init__()
+        self.env_id, self.env_kwargs, self.seed = env_id, env_kwargs or {}, seed
+
+    def _on_step(self) -> bool:
+        episode = rollout(self.model, self.env_id, self.seed, self.env_kwargs,
+                          normalizer=self.model.get_vec_normalize_env())
+        if episode.robot == "hopper":
+            key, figure = "eval/impedance_profile", plots.impedance_profile(episode.infos, episode.dt, ["hip", "knee"])
+        else:
+            key, figure = "eval/table_force", plots.table_force({"policy": episode.infos}, episode.dt,
+                                                                 episode.target_force)
+        self.logger.record(key, Figure(figure, close=True), exclude=TEXT_FORMATS)
+        kp, q_des = plots.series(episode.infos, "kp"), plots.series(episode.infos, "q_des")
+        for j in range(kp.shape[1]):
+            if np.any(kp[:, j] > 0):
+                self.logger.record(f"eval/kp_{j}", kp[:, j], exclude=TEXT_FORMATS)
+                self.logger.record(f"eval/q_des_{j}", q_des[:, j], exclude=TEXT_FORMATS)
+        self.logger.dump(self.num_timesteps)
+        return True

@@ -1,0 +1,145 @@
+"""See what a trained policy does: ``python -m sb3_vic.evaluate --model logs/td3/Hopper-VariableGain-v0_1/best_model.zip``.
+
+Runs deterministic episodes on seeds ``seed, seed+1, ...`` and prints a table of the return,
+each reward term's return and the robot's metrics (hopper: hops, jump height, peak impact
+force; arm: circle error, mean |force error|, fraction of time out of contact). Writes
+``metrics.json`` and PNG figures (hopper: ``impedance_profile.png``, q/q_des/Kp/tau per joint
+with contact phases shaded; arm: ``table_force.png``) to ``--out``, and with ``--video`` a GIF
+of the first episode from PyBullet's offscreen renderer. ``--compare`` runs more models on the
+same seeds into one table and one figure. The env id and kwargs come from the run's
+``config.yml`` unless given; ``vecnormalize.pkl`` beside the model is applied if present.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import yaml
+from PIL import Image
+from rich.console import Console
+from rich.table import Table
+from stable_baselines3 import DDPG, TD3
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+from sb3_vic import plots
+from sb3_vic.config import ConfigError, parse_key_values
+from sb3_vic.evaluation import Episode, episode_metrics, rollout
+from sb3_vic.train import resolve_env_id
+
+ALGO_CLASSES: dict[str, type[BaseAlgorithm]] = {"ddpg": DDPG, "td3": TD3}
+
+
+def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
+                ) -> tuple[BaseAlgorithm, str, dict[str, Any], VecNormalize | None]:
+    """The model, its env id and kwargs (from the run's config.yml unless given), and its VecNormalize."""
+    if not model_path.is_file():
+        raise ConfigError(f"no model file at {model_path}")
+    config_path = next((p / "config.yml" for p in (model_path.parent, model_path.parent.parent)
+                        if (p / "config.yml").is_file()), None)
+    config = yaml.safe_load(config_path.read_text()) if config_path else {}
+    if env_id is None and "env_id" not in config:
+        raise ConfigError(f"no config.yml beside {model_path}: pass --env")
+    env_id = resolve_env_id(env_id or config["env_id"])
+    kwargs = {**config.get("env_kwargs", {}), **env_kwargs}
+    model = ALGO_CLASSES[config.get("algo", "td3")].load(model_path, device="cpu")
+    normalizer = None
+    stats = next((p for p in (model_path.parent / "vecnormalize.pkl",
+                              model_path.parent / "checkpoint" / "vecnormalize.pkl") if p.is_file()), None)
+    if stats is not None:
+        normalizer = VecNormalize.load(str(stats), DummyVecEnv([lambda: gym.make(env_id, **kwargs)]))
+        normalizer.training = False
+    return model, env_id, kwargs, normalizer
+
+
+def evaluate_model(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any], seeds: list[int],
+                   video: bool = False) -> tuple[str, list[Episode]]:
+    """The env id and the episodes of one model on ``seeds`` (frames recorded for the first if ``video``)."""
+    model, env_id, kwargs, normalizer = load_policy(model_path, env_id, env_kwargs)
+    episodes = [rollout(model, env_id, seed, kwargs, normalizer, render=video and i == 0)
+                for i, seed in enumerate(seeds)]
+    return env_id, episodes
+
+
+def summary(episodes: list[Episode]) -> dict[str, float]:
+    """Mean of each metric over the episodes (NaNs ignored)."""
+    rows = [episode_metrics(e) for e in episodes]
+    return {key: float(np.nanmean([row[key] for row in rows])) for key in rows[0]}
+
+
+def write_gif(frames: list[np.ndarray], path: Path, dt: float) -> None:
+    """An animated GIF, one frame per env step, played at the env's real time."""
+    images = [Image.fromarray(frame) for frame in frames]
+    images[0].save(path, save_all=True, append_images=images[1:], duration=max(int(round(1000 * dt)), 20), loop=0)
+
+
+def labels(paths: list[Path]) -> list[str]:
+    """Short, unique names for the models: their run folders' names (numbered if they repeat)."""
+    names = [path.parent.name or path.stem for path in paths]
+    return [name if names.count(name) == 1 else f"{name} #{i + 1}" for i, name in enumerate(names)]
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m sb3_vic.evaluate", description=__doc__.split("\n")[0])
+    parser.add_argument("--model", required=True, type=Path, help="a model .zip saved by sb3_vic.train")
+    parser.add_argument("--env", help="env id (default: the run's config.yml)")
+    parser.add_argument("--episodes", type=int, default=5)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--env-kwargs", nargs="+", metavar="KEY:VALUE")
+    parser.add_argument("--out", type=Path, help="output folder (default: <model folder>/evaluation)")
+    parser.add_argument("--video", action="store_true", help="write video.gif of the first episode")
+    parser.add_argument("--compare", nargs="+", type=Path, default=[], metavar="MODEL",
+                        help="more models to run on the same seeds")
+    args = parser.parse_args(argv)
+    if args.episodes < 1:
+        parser.error("--episodes must be >= 1")
+    seeds = list(range(args.seed, args.seed + args.episodes))
+    try:
+        env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
+        paths = [args.model, *args.compare]
+        results = {name: evaluate_model(path, args.env, env_kwargs, seeds, video=args.video and i == 0)
+                   for i, (name, path) in enumerate(zip(labels(paths), paths))}
+    except (ConfigError, ValueError, TypeError) as error:
+        sys.exit(f"sb3_vic.evaluate: error: {error}")
+    out = args.out or args.model.parent / "evaluation"
+    out.mkdir(parents=True, exist_ok=True)
+
+    summaries = {name: summary(episodes) for name, (_, episodes) in results.items()}
+    table = Table(title=f"{args.episodes} deterministic episodes, seeds {seeds[0]}-{seeds[-1]} (means)")
+    keys = list(next(iter(summaries.values())))
+    for column in ["model", "env", *keys]:
+        table.add_column(column, justify="left" if column in ("model", "env") else "right")
+    for name, values in summaries.items():
+        table.add_row(name, results[name][0].split("/")[-1], *(f"{values[k]:.3f}" for k in keys))
+    Console(width=250).print(table)
+
+    metrics = {name: {"env_id": env_id, "seeds": seeds, "mean": summaries[name],
+                      "episodes": [episode_metrics(e) for e in episodes]}
+               for name, (env_id, episodes) in results.items()}
+    (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
+    first = {name: episodes[0] for name, (_, episodes) in results.items()}
+    main_episode = next(iter(first.values()))
+    if main_episode.robot == "hopper":
+        figures = {"impedance_profile.png": plots.impedance_profile(main_episode.infos, main_episode.dt,
+                                                                    ["hip", "knee"])}
+        if args.compare:
+            figures["comparison.png"] = plots.hopper_comparison({n: e.infos for n, e in first.items()},
+                                                               main_episode.dt)
+    else:
+        figures = {"table_force.png": plots.table_force({n: e.infos for n, e in first.items()}, main_episode.dt,
+                                                        main_episode.target_force)}
+    for name, figure in figures.items():
+        figure.savefig(out / name, dpi=100)
+    if args.video:
+        write_gif(main_episode.frames, out / "video.gif", main_episode.dt)
+    print(f"wrote {', '.join(['metrics.json', *figures, *(['video.gif'] if args.video else [])])} to {out}")
+
+
+if __name__ == "__main__":
+    main()

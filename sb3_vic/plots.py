@@ -1,0 +1,76 @@
+"""Figures of what an impedance policy does: the hopper's impedance profile, the arm's table force."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")  # offscreen: figures go to files and TensorBoard
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+
+def series(infos: list[dict[str, Any]], key: str) -> np.ndarray:
+    """``info[key]`` of every step, stacked: shape ``(steps,)`` or ``(steps, n_joints)``."""
+    return np.array([info[key] for info in infos])
+
+
+def _shade_contact(ax: plt.Axes, t: np.ndarray, contact: np.ndarray) -> None:
+    """Grey bands where ``contact`` is true."""
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], contact.astype(int), [0]])))
+    for start, stop in zip(edges[::2], edges[1::2]):
+        ax.axvspan(t[start], t[min(stop, len(t) - 1)], color="0.85", lw=0)
+
+
+def impedance_profile(infos: list[dict[str, Any]], dt: float, joint_names: list[str] | None = None) -> Figure:
+    """q and q_des, Kp and tau of each joint over time (columns: joints), contact phases shaded."""
+    t = np.arange(len(infos)) * dt
+    q, q_des, kp, tau = (series(infos, key) for key in ("q", "q_des", "kp", "tau"))
+    contact = series(infos, "in_contact")
+    n = q.shape[1]
+    names = joint_names or [f"joint {j}" for j in range(n)]
+    fig, axes = plt.subplots(3, n, figsize=(4.2 * n, 6.0), sharex=True, squeeze=False)
+    for j in range(n):
+        for row in range(3):
+            _shade_contact(axes[row, j], t, contact)
+        axes[0, j].plot(t, q[:, j], label="q")
+        if np.any(kp[:, j] > 0):
+            axes[0, j].plot(t, q_des[:, j], "--", label="q_des")
+        axes[1, j].plot(t, kp[:, j], color="tab:green")
+        axes[2, j].plot(t, tau[:, j], color="tab:red")
+        axes[0, j].set_title(names[j])
+        axes[2, j].set_xlabel("time (s)")
+    axes[0, 0].set_ylabel("position (rad)")
+    axes[1, 0].set_ylabel("Kp (Nm/rad)")
+    axes[2, 0].set_ylabel("torque (Nm)")
+    axes[0, 0].legend(loc="upper right", fontsize=8)
+    fig.suptitle("impedance profile (grey: ground contact)")
+    fig.tight_layout()
+    return fig
+
+
+def table_force(runs: dict[str, list[dict[str, Any]]], dt: float, target_force: float) -> Figure:
+    """The arm's measured normal force over time, one line per run label, against the target."""
+    fig, ax = plt.subplots(figsize=(8.0, 3.5))
+    for label, infos in runs.items():
+        ax.plot(np.arange(len(infos)) * dt, series(infos, "ee_force"), label=label, lw=1.2)
+    ax.axhline(target_force, color="k", ls="--", lw=1, label="target")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("normal force (N)")
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def hopper_comparison(runs: dict[str, list[dict[str, Any]]], dt: float) -> Figure:
+    """The hopper's base height over time, one line per run label."""
+    fig, ax = plt.subplots(figsize=(8.0, 3.5))
+    for label, infos in runs.items():
+        ax.plot(np.arange(len(infos)) * dt, series(infos, "base_height"), label=label, lw=1.2)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("base height over ground (m)")
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,111 @@
+"""python -m sb3_vic.evaluate on tiny trained models, and the figures written during training."""
+
+import json
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from PIL import Image, ImageSequence
+from stable_baselines3 import TD3
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+from sb3_vic.evaluate import main as evaluate
+from sb3_vic.evaluation import MIN_FLIGHT_TIME
+from sb3_vic.train import main as train
+
+TINY = ["-n", "300", "--eval-freq", "150", "--eval-episodes", "1", "--no-progress",
+        "--hyperparams", "learning_starts:100", "batch_size:32"]
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("runs")
+    train(["--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-v0", "-f", str(root), *TINY,
+           "--env-kwargs", "episode_duration:1.0"])
+    train(["--algo", "ddpg", "--env", "sb3_vic/Hopper-FixedGain-v0", "-f", str(root), *TINY,
+           "--env-kwargs", "episode_duration:1.0"])
+    train(["--algo", "td3", "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(root), *TINY,
+           "--hyperparams", "normalize:True", "--env-kwargs", "episode_duration:1.0"])
+    return {"hopper": root / "td3" / "Hopper-VariableGain-v0_1", "fixed": root / "ddpg" / "Hopper-FixedGain-v0_1",
+            "arm": root / "td3" / "KukaCircleHeight-VariableGain-v0_1"}
+
+
+def is_png(path):
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with Image.open(path) as image:
+        image.verify()
+    return True
+
+
+def test_hopper_files_metrics_and_video(runs, tmp_path):
+    out = tmp_path / "eval"
+    evaluate(["--model", str(runs["hopper"] / "final_model.zip"), "--episodes", "2", "--seed", "4", "--video",
+              "--out", str(out)])
+    assert is_png(out / "impedance_profile.png")
+    metrics = json.loads((out / "metrics.json").read_text())["Hopper-VariableGain-v0_1"]
+    assert metrics["env_id"] == "sb3_vic/Hopper-VariableGain-v0" and metrics["seeds"] == [4, 5]
+
+    # an independent recomputation of episode 1 (seed 5) from its own rollout
+    model = TD3.load(runs["hopper"] / "final_model.zip")
+    env = gym.make("sb3_vic/Hopper-VariableGain-v0", episode_duration=1.0)
+    obs, _ = env.reset(seed=5)
+    rewards, terms, contact, heights, forces = [], {}, [], [], []
+    done = False
+    while not done:
+        obs, reward, terminated, truncated, info = env.step(model.predict(obs, deterministic=True)[0])
+        rewards.append(reward)
+        for k, v in info["reward_terms"].items():
+            terms[k] = terms.get(k, 0.0) + v
+        contact.append(info["in_contact"])
+        heights.append(info["base_height"])
+        forces.append(info["contact_force"])
+        done = terminated or truncated
+    episode = metrics["episodes"][1]
+    assert episode["return"] == pytest.approx(sum(rewards))
+    for k, v in terms.items():
+        assert episode[f"term/{k}"] == pytest.approx(v)
+    assert episode["peak_force_bw"] == pytest.approx(max(forces) / (0.667 * 9.81))
+    flights = "".join("g" if c else "a" for c in contact).split("g")
+    min_steps = MIN_FLIGHT_TIME / env.unwrapped.dt
+    assert episode["hops"] == sum(1 for f in flights if len(f) >= min_steps)
+    assert metrics["mean"]["return"] == pytest.approx(np.mean([e["return"] for e in metrics["episodes"]]))
+
+    with Image.open(out / "video.gif") as gif:
+        assert sum(1 for _ in ImageSequence.Iterator(gif)) == len(rewards) == 62  # 1 s at 62.5 Hz
+        assert gif.size == (320, 240)
+
+
+def test_compare_puts_models_in_one_table_and_figure(runs, tmp_path, capsys):
+    out = tmp_path / "cmp"
+    evaluate(["--model", str(runs["hopper"] / "final_model.zip"), "--compare", str(runs["fixed"] / "final_model.zip"),
+              "--episodes", "2", "--out", str(out)])
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert set(metrics) == {"Hopper-VariableGain-v0_1", "Hopper-FixedGain-v0_1"}
+    assert all(m["seeds"] == [0, 1] for m in metrics.values())
+    assert is_png(out / "comparison.png") and is_png(out / "impedance_profile.png")
+    printed = capsys.readouterr().out
+    assert "Hopper-VariableGain-v0_1" in printed and "Hopper-FixedGain-v0_1" in printed
+
+
+def test_arm_metrics_force_figure_and_vecnormalize(runs, tmp_path):
+    assert (runs["arm"] / "vecnormalize.pkl").exists()
+    out = tmp_path / "arm"
+    evaluate(["--model", str(runs["arm"] / "best_model.zip"), "--episodes", "1", "--out", str(out)])
+    assert is_png(out / "table_force.png")
+    episode = json.loads((out / "metrics.json").read_text())["KukaCircleHeight-VariableGain-v0_1"]["episodes"][0]
+    assert {"circle_error", "force_error", "out_of_contact", "term/distance", "term/link_contact"} <= set(episode)
+    assert 0.0 <= episode["out_of_contact"] <= 1.0 and episode["circle_error"] > 0
+
+
+def test_training_writes_figures_and_histograms_to_tensorboard(runs):
+    for run, image in ((runs["hopper"], "eval/impedance_profile"), (runs["arm"], "eval/table_force")):
+        events = EventAccumulator(str(next(run.glob("events.out.tfevents.*"))), size_guidance={"images": 0})
+        events.Reload()
+        assert image in events.Tags()["images"]
+        assert len(events.Images(image)) == 2  # one per evaluation
+        assert {"eval/kp_0", "eval/q_des_1"} <= set(events.Tags()["histograms"])
+
+
+def test_missing_model_is_a_one_line_error(tmp_path):
+    with pytest.raises(SystemExit, match="no model file at"):
+        evaluate(["--model", str(tmp_path / "nope.zip")])
