@@ -16,6 +16,7 @@ import difflib
 import os
 import signal
 import sys
+import threading
 from pathlib import Path
 from typing import Any, Callable
 
@@ -195,7 +196,9 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
         if resume and (run_dir / "evaluations.npz").exists():
             _restore_evaluations(evaluation, run_dir / "evaluations.npz")
         callbacks.append(evaluation)
-    previous = {sig: signal.signal(sig, stop.handle) for sig in (signal.SIGINT, signal.SIGTERM)}
+    previous = {}
+    if threading.current_thread() is threading.main_thread():  # only the main thread may set signal handlers
+        previous = {sig: signal.signal(sig, stop.handle) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
         model.learn(int(hyperparams["n_timesteps"]) - model.num_timesteps, callback=CallbackList(callbacks),
                     progress_bar=progress_bar, reset_num_timesteps=not resume)

@@ -148,12 +148,12 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         tau = c["kp"] * (c["q_des"] - q) - c["kd"] * dq + c["tau_ff"]
         tau_comp = self._feedforward_torque(q)
         if tau_comp is not None:
-            tau = tau + tau_comp
+            tau += tau_comp
         limit = self.tau_max
         if self.max_joint_velocity is not None:
-            envelope = self.tau_max * np.clip(1.0 - np.abs(dq) / self.max_joint_velocity, 0.0, 1.0)
+            envelope = self.tau_max * np.maximum(1.0 - np.abs(dq) / self.max_joint_velocity, 0.0)
             limit = np.where(tau * dq > 0.0, envelope, self.tau_max)
-        return np.clip(tau, -limit, limit)
+        return np.minimum(np.maximum(tau, -limit), limit)  # np.clip is several times slower on tiny arrays
 
     def _zero_command(self) -> dict[str, np.ndarray]:
         zeros = np.zeros(self.n_joints)

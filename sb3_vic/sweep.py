@@ -1,0 +1,236 @@
+"""Multi-seed studies on Ray: ``python -m sb3_vic.sweep sweeps/hopper_reduced.yml``.
+
+A sweep config is YAML::
+
+    out: sweeps/results/hopper_reduced   # the sweep folder (relative to the current directory)
+    algo: td3                           # or a list: every arm runs with each
+    n_timesteps: 60000
+    seeds: [0, 1, 2, 3, 4]
+    eval_freq: 5000                     # optional: evaluation every N steps (default 10000)
+    eval_episodes: 5                    # optional
+    solved_threshold: 100               # optional: the report's "solved" score
+    arms:
+      - env: sb3_vic/Hopper-Torque-v0
+      - env: sb3_vic/Hopper-FixedGain-v0
+        env_kwargs: {kp: [1.0, 3.0, 5.0, 10.0]}   # a list is a grid axis
+        seeds: [0, 1, 2]                          # optional, per arm
+        hyperparams: {noise_std: 0.2}             # optional, per arm
+
+The grid is algo x arms x env kwargs x seeds; each trial is one :func:`sb3_vic.train.train`
+run, in ``<out>/trials/<trial>/attempt_<n>/``. Trials run in parallel as Ray tasks, one CPU
+(and one torch thread) each by default; ``--address`` joins an existing cluster. A trial that
+raises is recorded with its error and retried once; the others go on. A finished trial has a
+``result.json``: running the sweep again skips it (resume) and never overwrites it. Ctrl-C
+cancels the running trials and keeps every finished one.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import os
+import sys
+import time
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+from rich.live import Live
+from rich.table import Table
+
+from sb3_vic.config import ConfigError, entry_for, load_config, packaged_config
+
+RESULT = "result.json"
+
+
+@dataclass(frozen=True)
+class Trial:
+    """One training of the grid."""
+
+    algo: str
+    env_id: str
+    env_kwargs: dict[str, Any]
+    seed: int
+    hyperparams: dict[str, Any]
+
+    @property
+    def arm(self) -> str:
+        """The arm's label: algo, env and kwargs, e.g. ``td3 Hopper-FixedGain-v0 kp=5.0``."""
+        kwargs = " ".join(f"{k}={v}" for k, v in sorted(self.env_kwargs.items()))
+        return " ".join(filter(None, [self.algo, self.env_id.split("/")[-1], kwargs]))
+
+    @property
+    def name(self) -> str:
+        """A folder name unique in the sweep."""
+        return f"{self.arm.replace(' ', '__')}__seed={self.seed}".replace("/", "-")
+
+
+def load_sweep(path: Path) -> dict[str, Any]:
+    """The sweep config; ConfigError says what is missing or malformed."""
+    try:
+        sweep = yaml.safe_load(path.read_text())
+    except OSError as error:
+        raise ConfigError(f"cannot read sweep config {path}: {error.strerror}") from None
+    except yaml.YAMLError as error:
+        raise ConfigError(f"malformed YAML in {path}: {error}") from None
+    if not isinstance(sweep, dict):
+        raise ConfigError(f"{path} must be a mapping")
+    for key in ("out", "n_timesteps", "seeds", "arms"):
+        if key not in sweep:
+            raise ConfigError(f"{path} lacks {key!r}")
+    if not isinstance(sweep["arms"], list) or not all(isinstance(a, dict) and "env" in a for a in sweep["arms"]):
+        raise ConfigError(f"{path}: arms must be a list of mappings, each with an env")
+    return sweep
+
+
+def expand(sweep: dict[str, Any]) -> list[Trial]:
+    """Every trial of the grid: algo x arm x env-kwarg grid x seeds."""
+    algos = sweep.get("algo", "td3")
+    trials = []
+    for algo in algos if isinstance(algos, list) else [algos]:
+        for arm in sweep["arms"]:
+            grid = {k: v if isinstance(v, list) else [v] for k, v in (arm.get("env_kwargs") or {}).items()}
+            for values in itertools.product(*grid.values()):
+                for seed in arm.get("seeds", sweep["seeds"]):
+                    trials.append(Trial(algo, arm["env"], dict(zip(grid, values)), int(seed),
+                                        dict(arm.get("hyperparams") or {})))
+    return trials
+
+
+def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
+    """The :func:`sb3_vic.train.train` config of a trial: its id's packaged zoo entry, overridden."""
+    from sb3_vic.train import resolve_env_id
+
+    env_id = resolve_env_id(trial.env_id)
+    path = Path(sweep["conf_file"]) if "conf_file" in sweep else packaged_config(trial.algo)
+    hyperparams = {**entry_for(load_config(path), env_id, path), **trial.hyperparams,
+                   "n_timesteps": sweep["n_timesteps"]}
+    return {"algo": trial.algo, "env_id": env_id, "seed": trial.seed, "conf_file": str(path),
+            "env_kwargs": trial.env_kwargs, "hyperparams": hyperparams}
+
+
+def run_trial(trial: Trial, config: dict[str, Any], folder: Path, attempt: int, eval_freq: int,
+              eval_episodes: int, threads: int) -> dict[str, Any]:
+    """Train one trial in ``folder/attempt_<n>``; returns its record (status ``done`` or ``failed``)."""
+    import torch
+
+    from sb3_vic.train import train
+
+    torch.set_num_threads(threads)
+    run_dir = folder / f"attempt_{attempt}"
+    run_dir.mkdir(parents=True, exist_ok=False)
+    record = {"trial": trial.name, "arm": trial.arm, "seed": trial.seed, "attempt": attempt,
+              "run_dir": str(run_dir.relative_to(folder))}
+    start = time.time()
+    try:
+        train(config, run_dir, eval_freq=eval_freq, eval_episodes=eval_episodes, progress_bar=False, device="cpu")
+    except Exception as error:  # a crashing trial is recorded, never fatal to the sweep
+        (run_dir / "error.txt").write_text(traceback.format_exc())
+        return {**record, "status": "failed", "error": f"{type(error).__name__}: {error}",
+                "seconds": time.time() - start}
+    result = {**record, "status": "done", "seconds": time.time() - start}
+    tmp = folder / f".{RESULT}.tmp"
+    tmp.write_text(json.dumps(result, indent=2) + "\n")
+    os.replace(tmp, folder / RESULT)
+    return result
+
+
+def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial: float = 1.0,
+              max_workers: int | None = None, retries: int = 1) -> dict[str, int]:
+    """Run every unfinished trial on Ray; returns the counts of done, skipped and failed trials."""
+    import ray
+
+    out = Path(sweep["out"])
+    trials = expand(sweep)
+    configs = {t.name: trial_config(t, sweep) for t in trials}  # fail before starting anything
+    (out / "trials").mkdir(parents=True, exist_ok=True)
+    (out / "sweep.yml").write_text(yaml.safe_dump(sweep, sort_keys=False))
+    pending = [t for t in trials if not (out / "trials" / t.name / RESULT).exists()]
+    counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0, "running": 0}
+    if not pending:
+        return counts
+    if address:
+        ray.init(address=address, log_to_driver=False)
+    else:
+        ray.init(num_cpus=max_workers or os.cpu_count(), include_dashboard=False, log_to_driver=False)
+    remote = ray.remote(num_cpus=cpus_per_trial)(run_trial)
+    threads = max(int(cpus_per_trial), 1)
+    eval_freq, eval_episodes = int(sweep.get("eval_freq", 10000)), int(sweep.get("eval_episodes", 5))
+    failures: list[dict[str, Any]] = []
+
+    def submit(trial: Trial) -> Any:
+        folder = out / "trials" / trial.name
+        attempt = 1 + sum(1 for _ in folder.glob("attempt_*")) if folder.exists() else 1
+        return remote.remote(trial, configs[trial.name], folder.resolve(), attempt, eval_freq, eval_episodes,
+                             threads)
+
+    running = {submit(t): (t, 0) for t in pending}
+    try:
+        with Live(_progress(counts, running), refresh_per_second=2, transient=False) as live:
+            while running:
+                ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
+                for ref in ready:
+                    trial, tries = running.pop(ref)
+                    record = ray.get(ref)
+                    if record["status"] == "done":
+                        counts["done"] += 1
+                    elif tries < retries:
+                        failures.append(record)
+                        running[submit(trial)] = (trial, tries + 1)
+                    else:
+                        failures.append(record)
+                        counts["failed"] += 1
+                live.update(_progress(counts, running))
+    except KeyboardInterrupt:
+        for ref in running:
+            ray.cancel(ref, force=True)
+        print(f"interrupted: {counts['done'] + counts['skipped']} finished trials kept in {out}; "
+              "run the same command again to resume", file=sys.stderr)
+        raise
+    finally:
+        if failures:
+            with open(out / "failures.jsonl", "a") as log:
+                for record in failures:
+                    log.write(json.dumps(record) + "\n")
+        ray.shutdown()
+    return counts
+
+
+def _progress(counts: dict[str, int], running: dict[Any, tuple[Trial, int]]) -> Table:
+    table = Table(title="sweep")
+    for column in ("total", "skipped (finished before)", "done", "running", "failed"):
+        table.add_column(column, justify="right")
+    table.add_row(str(counts["total"]), str(counts["skipped"]), str(counts["done"]), str(len(running)),
+                  str(counts["failed"]))
+    return table
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m sb3_vic.sweep", description=__doc__.split("\n")[0])
+    parser.add_argument("config", type=Path, help="the sweep's YAML")
+    parser.add_argument("--address", help="join this Ray cluster (default: start a local one)")
+    parser.add_argument("--cpus-per-trial", type=float, default=1.0)
+    parser.add_argument("--max-workers", type=int, help="CPUs of the local Ray (default: all)")
+    parser.add_argument("--out", help="override the config's out folder")
+    args = parser.parse_args(argv)
+    try:
+        sweep = load_sweep(args.config)
+        if args.out:
+            sweep["out"] = args.out
+        counts = run_sweep(sweep, args.address, args.cpus_per_trial, args.max_workers)
+    except ConfigError as error:
+        sys.exit(f"sb3_vic.sweep: error: {error}")
+    except KeyboardInterrupt:
+        sys.exit(130)
+    print(f"{counts['done']} trials done, {counts['skipped']} skipped (finished before), {counts['failed']} failed "
+          f"(see {Path(sweep['out']) / 'failures.jsonl'})" if counts["failed"] else
+          f"{counts['done']} trials done, {counts['skipped']} skipped (finished before)")
+    if counts["failed"]:
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,105 @@
+"""Sweeps on local Ray (tiny), resume, crash handling, and the report's statistics on fixture data."""
+
+import json
+
+import numpy as np
+import pytest
+import yaml
+
+from sb3_vic.report import bootstrap_ci, iqm, report
+from sb3_vic.sweep import expand, load_sweep, run_sweep
+
+pytest.importorskip("ray")
+
+TINY_ARM = {"hyperparams": {"learning_starts": 100, "batch_size": 32}}
+
+
+def sweep_config(tmp_path, kp_values):
+    return {"out": str(tmp_path / "sweep"), "algo": "td3", "n_timesteps": 300, "seeds": [0], "eval_freq": 150,
+            "eval_episodes": 1,
+            "arms": [{"env": "sb3_vic/Hopper-FixedGain-v0", "env_kwargs": {"kp": kp_values, "episode_duration": 0.5},
+                      **TINY_ARM}]}
+
+
+def test_grid_expansion():
+    sweep = {"algo": ["td3", "ddpg"], "seeds": [0, 1, 2], "arms": [
+        {"env": "sb3_vic/Hopper-Torque-v0"},
+        {"env": "sb3_vic/Hopper-FixedGain-v0", "env_kwargs": {"kp": [1.0, 5.0]}, "seeds": [7]}]}
+    trials = expand(sweep)
+    assert len(trials) == 2 * (3 + 2)
+    assert {t.arm for t in trials} == {"td3 Hopper-Torque-v0", "ddpg Hopper-Torque-v0", "td3 Hopper-FixedGain-v0 kp=1.0",
+                                       "td3 Hopper-FixedGain-v0 kp=5.0", "ddpg Hopper-FixedGain-v0 kp=1.0",
+                                       "ddpg Hopper-FixedGain-v0 kp=5.0"}
+    assert len({t.name for t in trials}) == len(trials)
+
+
+def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
+    sweep = sweep_config(tmp_path, [3.0, 5.0])
+    counts = run_sweep(sweep, max_workers=2)
+    assert counts == {"total": 2, "skipped": 0, "done": 2, "failed": 0, "running": 0}
+    results = sorted((tmp_path / "sweep" / "trials").glob("*/result.json"))
+    assert len(results) == 2
+    before = [r.read_text() for r in results]
+    for r in results:
+        record = json.loads(r.read_text())
+        assert record["status"] == "done" and (r.parent / record["run_dir"] / "final_model.zip").exists()
+    counts = run_sweep(sweep, max_workers=2)  # resume: nothing left to do
+    assert counts["skipped"] == 2 and counts["done"] == 0
+    assert [r.read_text() for r in results] == before  # never overwritten
+    assert not list((tmp_path / "sweep" / "trials").glob("*/attempt_2"))
+
+
+def test_a_crashing_trial_is_recorded_retried_once_and_the_others_finish(tmp_path):
+    counts = run_sweep(sweep_config(tmp_path, [-1.0, 5.0]), max_workers=2)
+    assert counts["done"] == 1 and counts["failed"] == 1
+    failures = [json.loads(line) for line in (tmp_path / "sweep" / "failures.jsonl").read_text().splitlines()]
+    assert [f["attempt"] for f in failures] == [1, 2]
+    assert all("kp must be finite and > 0" in f["error"] for f in failures)
+    crashed = tmp_path / "sweep" / "trials" / failures[0]["trial"]
+    assert (crashed / "attempt_1" / "error.txt").exists() and not (crashed / "result.json").exists()
+
+
+def test_load_sweep_names_what_is_missing(tmp_path):
+    path = tmp_path / "s.yml"
+    path.write_text("out: x\nseeds: [0]\narms: []\n")
+    with pytest.raises(ValueError, match="lacks 'n_timesteps'"):
+        load_sweep(path)
+
+
+def fixture_sweep(tmp_path, finals_by_arm):
+    """A sweep folder written by hand: each trial's evaluations end at its final score."""
+    root = tmp_path / "fixture"
+    (root / "trials").mkdir(parents=True)
+    (root / "sweep.yml").write_text(yaml.safe_dump({"solved_threshold": 3.0}))
+    for arm, finals in finals_by_arm.items():
+        for seed, final in enumerate(finals):
+            trial = root / "trials" / f"{arm}__seed={seed}"
+            (trial / "attempt_1").mkdir(parents=True)
+            results = np.array([[0.0, 0.0], [final / 2, final / 2], [final - 1, final + 1]])  # 2 episodes each
+            np.savez(trial / "attempt_1" / "evaluations.npz", timesteps=[100, 200, 300], results=results,
+                     ep_lengths=np.ones_like(results))
+            (trial / "result.json").write_text(json.dumps({"trial": trial.name, "arm": arm, "seed": seed,
+                                                           "status": "done", "run_dir": "attempt_1"}))
+    return root
+
+
+def test_report_numbers_match_a_hand_computation(tmp_path):
+    root = fixture_sweep(tmp_path, {"A": [1.0, 2.0, 3.0, 10.0], "B": [5.0, 5.0, 5.0]})
+    out = report(root)
+    rows = {r["arm"]: r for r in json.loads((out / "stats.json").read_text())}
+    assert rows["A"]["mean"] == pytest.approx(4.0)  # (1 + 2 + 3 + 10) / 4
+    assert rows["A"]["iqm"] == pytest.approx(2.5)  # mean of the middle two: (2 + 3) / 2
+    assert rows["A"]["solved"] == pytest.approx(0.5)  # 3 and 10 reach the threshold 3
+    assert rows["B"] == {**rows["B"], "n": 3, "mean": 5.0, "iqm": 5.0, "mean_ci": [5.0, 5.0], "solved": 1.0}
+    low, high = rows["A"]["mean_ci"]
+    assert 1.0 <= low < 4.0 < high <= 10.0
+    text = (out / "report.md").read_text()
+    assert "| A | 4 | 4.0 [" in text and "| 50% |" in text and "| B | 3 | 5.0 [5.0, 5.0] | 5.0 [5.0, 5.0] | 100% |" in text
+    for name in ("final_scores.png", "learning_curves.png", "best_runs.png"):
+        assert (out / name).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_statistics_helpers():
+    assert iqm(np.array([1.0, 2.0, 3.0, 100.0, 4.0, 5.0, 6.0, 7.0])) == pytest.approx(4.5)  # mean of 3, 4, 5, 6
+    low, high = bootstrap_ci(np.arange(20.0), np.mean)
+    assert low < 9.5 < high and high - low < 8
