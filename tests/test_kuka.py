@@ -123,6 +123,7 @@ def test_reward_zero_points():
     env.reset(seed=0)
     cx, cy, radius = env.circle
     configuration_at(env, np.array([cx, cy + radius, env.table_height]))
+    env._read_state()
     terms = env._reward_terms()
     assert terms["distance"] == pytest.approx(0.0, abs=0.01)  # on the circle (to IK accuracy)
     assert terms["orientation"] == pytest.approx(0.0, abs=1e-3)  # pointing down
@@ -132,6 +133,7 @@ def test_reward_zero_points():
     terms = env._reward_terms()
     assert terms["force"] == 0.0 and terms["contact"] == 1.0
     configuration_at(env, np.array([cx, cy + radius, env.table_height + 0.05]))
+    env._read_state()
     assert env._reward_terms()["distance"] == pytest.approx(-10.0 * 0.05, rel=0.05)
 
 

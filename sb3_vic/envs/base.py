@@ -126,6 +126,11 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         """The robot's own feedforward torque (Nm), added under every parametrisation."""
         return None
 
+    def _read_state(self) -> None:
+        """Read the world once after an env step's physics (and after reset), for observation,
+        reward and info; subclasses extend it with what they need."""
+        self._q, self._dq = self.joint_state()
+
     def _before_env_step(self) -> None:
         """Called once per env step, before the physics steps (e.g. to move the ground)."""
 
@@ -182,6 +187,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self._command = self._zero_command()
         self._tau = np.zeros(self.n_joints)
         self._reset_world()
+        self._read_state()
         return self._observe(), self._info()
 
     def step(self, action: dict[str, np.ndarray]):
@@ -196,26 +202,24 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             p.stepSimulation(physicsClientId=cid)
             self._after_physics_step(substep)
         self._step_count += 1
+        self._read_state()
         obs = self._observe()
-        q, dq = self.joint_state()
-        diverged = not (np.all(np.isfinite(obs)) and np.all(np.abs(dq) < self.divergence_velocity))
+        diverged = not (np.all(np.isfinite(obs)) and np.all(np.abs(self._dq) < self.divergence_velocity))
         if diverged:
             terms = {name: 0.0 for name in self._reward_terms()}
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
         else:
             terms = self._reward_terms()
         truncated = diverged or self._step_count >= self.max_episode_steps
-        info = self._info(q)
+        info = self._info()
         info["reward_terms"] = terms
         info["diverged"] = diverged
         return obs, float(sum(terms.values())), False, truncated, info
 
-    def _info(self, q: np.ndarray | None = None) -> dict[str, Any]:
-        if q is None:
-            q, _ = self.joint_state()
+    def _info(self) -> dict[str, Any]:
         c = self._command
         return {"q_des": c["q_des"].copy(), "kp": c["kp"].copy(), "kd": c["kd"].copy(),
-                "q": q, "tau": self._tau.copy(), **self._step_info()}
+                "q": self._q, "tau": self._tau.copy(), **self._step_info()}
 
     def render(self) -> np.ndarray | None:
         """An RGB frame, shape ``(240, 320, 3)`` uint8, in ``rgb_array`` mode; ``None`` otherwise."""

@@ -186,14 +186,18 @@ class HopperEnv(ImpedanceEnv):
         z, vz = p.getJointState(self.robot, self._slider, physicsClientId=self._client)[:2]
         return z, vz
 
+    def _read_state(self) -> None:
+        super()._read_state()
+        self._base = self.base_state()
+        self._in_contact = bool(self._contacts())
+
     def _observe(self) -> np.ndarray:
-        z, vz = self.base_state()
-        q, dq = self.joint_state()
+        (z, vz), q, dq = self._base, self._q, self._dq
         return np.array([z, vz, q[0], q[1], dq[0], dq[1]], dtype=np.float32)
 
     def _reward_terms(self) -> dict[str, float]:
         w = self.weights
-        h = self.base_state()[0] - self.ground_height
+        h = self._base[0] - self.ground_height
         tau_mean = self._tau_sum / self.decimation
         terms = {
             "height": w["height"] * h,
@@ -205,7 +209,6 @@ class HopperEnv(ImpedanceEnv):
         return {k: float(v) for k, v in terms.items()}
 
     def _step_info(self) -> dict[str, Any]:
-        z = self.base_state()[0]
-        return {"ground_height": self.ground_height, "base_height": z - self.ground_height,
-                "contact_force": self._peak_force, "in_contact": bool(self._contacts())}
+        return {"ground_height": self.ground_height, "base_height": self._base[0] - self.ground_height,
+                "contact_force": self._peak_force, "in_contact": self._in_contact}
 

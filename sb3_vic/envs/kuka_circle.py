@@ -162,7 +162,6 @@ class KukaCircleEnv(ImpedanceEnv):
             clearance = self.tool_pose()[0][2] - self.table_height
             if 0.03 < clearance < 0.25 and not p.getContactPoints(self.robot, self._table, physicsClientId=cid):
                 break
-        self._measure_contacts()
 
     # --- kinematics and contact ---------------------------------------------------------
     def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
@@ -198,24 +197,25 @@ class KukaCircleEnv(ImpedanceEnv):
         return np.array(p.calculateInverseDynamics(self.robot, q.tolist(), self._zeros, self._zeros,
                                                    physicsClientId=self._client))
 
-    def _after_physics_step(self, substep: int) -> None:
-        if substep == self.decimation - 1:
-            self._measure_contacts()
+    def _read_state(self) -> None:
+        super()._read_state()
+        self._measure_contacts()
+        self._tip, self._axis = self.tool_pose()
+        self._tip_velocity = self.tool_velocity()
 
     # --- observation and reward ---------------------------------------------------------
     def _observe(self) -> np.ndarray:
-        q, dq = self.joint_state()
-        return np.concatenate([q, dq, [self._force]]).astype(np.float32)
+        return np.concatenate([self._q, self._dq, [self._force]]).astype(np.float32)
 
     def _reward_terms(self) -> dict[str, float]:
         w = self.weights
-        tip, axis = self.tool_pose()
+        tip, axis = self._tip, self._axis
         point, v_des = self.closest_circle_point(tip)
         in_contact = self._force > 0.0
         force_error = min(abs(self._force - self.target_force) / self.target_force, 2.0)
         return {
             "distance": -w["distance"] * float(np.linalg.norm(tip - point)),
-            "velocity": -w["velocity"] * float(np.linalg.norm(self.tool_velocity() - v_des)),
+            "velocity": -w["velocity"] * float(np.linalg.norm(self._tip_velocity - v_des)),
             "orientation": -w["orientation"] * float(1.0 + axis[2]),  # 1 - cos(angle to straight down)
             "contact": w["contact"] * float(in_contact),
             "force": -w["force"] * force_error,
@@ -223,7 +223,7 @@ class KukaCircleEnv(ImpedanceEnv):
         }
 
     def _step_info(self) -> dict[str, Any]:
-        tip, _ = self.tool_pose()
+        tip = self._tip
         point, _ = self.closest_circle_point(tip)
         return {"table_height": self.table_height, "table_friction": self.table_friction,
                 "table_stiffness": self.table_stiffness, "ee_force": self._force,

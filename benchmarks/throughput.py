@@ -1,0 +1,134 @@
+"""Env throughput, measured side by side in one run: ``python benchmarks/throughput.py``.
+
+(a) each env and parametrisation against a bare PyBullet loop that steps the same URDF with
+    the same law, command sequence and decimation (the limit);
+(b) the wrapped env (``gym.make``: parametrisation, checker, order enforcing) against the
+    unwrapped env fed the same commands;
+(c) peers, as simulated seconds per wall second: pybullet_envs_gymnasium's HopperBulletEnv-v0
+    and gymnasium's MuJoCo Hopper-v5 (``pip install ".[bench]"``), each with its physics rate.
+
+Each measurement is the best of ``--repeats`` interleaved rounds of ``--steps`` env steps.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from typing import Callable
+
+import gymnasium as gym
+import numpy as np
+import pybullet as p
+
+import sb3_vic  # noqa: F401
+from sb3_vic.envs import HopperEnv, KukaCircleEnv
+
+
+def bare_loop(robot: HopperEnv | KukaCircleEnv, commands: list[dict[str, np.ndarray]]) -> Callable[[], None]:
+    """The limit: the robot's own world, stepped with only the law (and gravity compensation)."""
+    cid, body, joints = robot._client, robot.robot, robot.joint_ids
+    tau_max, decimation, v_max = robot.tau_max, robot.decimation, robot.max_joint_velocity
+    compensate = isinstance(robot, KukaCircleEnv)
+    zeros = [0.0] * len(joints)
+
+    def run() -> None:
+        for c in commands:
+            for _ in range(decimation):
+                states = p.getJointStates(body, joints, physicsClientId=cid)
+                q = np.array([s[0] for s in states])
+                dq = np.array([s[1] for s in states])
+                tau = c["kp"] * (c["q_des"] - q) - c["kd"] * dq + c["tau_ff"]
+                if compensate:
+                    tau += p.calculateInverseDynamics(body, q.tolist(), zeros, zeros, physicsClientId=cid)
+                limit = tau_max
+                if v_max is not None:  # the motors' torque-speed envelope, part of the hopper's law
+                    limit = np.where(tau * dq > 0.0, tau_max * np.maximum(1.0 - np.abs(dq) / v_max, 0.0), tau_max)
+                tau = np.minimum(np.maximum(tau, -limit), limit)
+                p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau, physicsClientId=cid)
+                p.stepSimulation(physicsClientId=cid)
+    return run
+
+
+def env_loop(env: gym.Env, actions: list) -> Callable[[], None]:
+    def run() -> None:
+        env.reset(seed=0)
+        for a in actions:
+            if env.step(a)[3]:
+                env.reset()
+    return run
+
+
+def best_rate(loops: dict[str, Callable[[], None]], steps: int, repeats: int) -> dict[str, float]:
+    """Steps per second of each loop: the best of ``repeats`` interleaved rounds."""
+    best = {name: 0.0 for name in loops}
+    for _ in range(repeats):
+        for name, loop in loops.items():
+            start = time.perf_counter()
+            loop()
+            best[name] = max(best[name], steps / (time.perf_counter() - start))
+    return best
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--steps", type=int, default=2000)
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    rng = np.random.default_rng(0)
+    rows, loops, info = [], {}, {}
+    for task in ("Hopper", "KukaCircle"):
+        for control in ("Torque", "FixedGain", "VariableGain"):
+            env_id = f"sb3_vic/{task}-{control}-v0"
+            wrapped = gym.make(env_id)
+            wrapped.reset(seed=0)
+            actions = [rng.uniform(-1, 1, wrapped.action_space.shape).astype(np.float32) for _ in range(args.steps)]
+            parametrisation = wrapped.env.env  # inside gym.make's OrderEnforcing and PassiveEnvChecker
+            commands = [parametrisation.action(a) for a in actions]
+            unwrapped = gym.make(env_id).unwrapped
+            bare_robot = gym.make(env_id).unwrapped
+            bare_robot.reset(seed=0)
+            loops[f"{env_id} wrapped"] = env_loop(wrapped, actions)
+            loops[f"{env_id} unwrapped"] = env_loop(unwrapped, commands)
+            loops[f"{env_id} bare"] = bare_loop(bare_robot, commands)
+            info[env_id] = wrapped.unwrapped.dt
+    peers = {}
+    try:
+        import pybullet_envs_gymnasium  # noqa: F401
+
+        bullet = gym.make("HopperBulletEnv-v0")
+        bullet.reset(seed=0)
+        scene = bullet.unwrapped.scene
+        peers["pybullet_envs_gymnasium HopperBulletEnv-v0"] = (bullet, scene.dt, 1.0 / scene.timestep)
+    except ImportError:
+        print("pybullet_envs_gymnasium not installed: skipping that peer")
+    try:
+        mujoco_hopper = gym.make("Hopper-v5")
+        model = mujoco_hopper.unwrapped
+        peers["gymnasium MuJoCo Hopper-v5"] = (mujoco_hopper, model.dt, 1.0 / model.model.opt.timestep)
+    except (ImportError, gym.error.DependencyNotInstalled):
+        print("mujoco not installed: skipping that peer")
+    for name, (env, _, _) in peers.items():
+        loops[name] = env_loop(env, [env.action_space.sample() for _ in range(args.steps)])
+
+    rate = best_rate(loops, args.steps, args.repeats)
+    print(f"\n(a, b) env steps/s, best of {args.repeats} rounds of {args.steps} random-action steps\n")
+    print("| env id | bare loop | unwrapped | wrapped | wrapped / bare (goal >= 0.85) | wrapper overhead (goal <= 5%) |")
+    print("|---|---|---|---|---|---|")
+    for env_id in info:
+        bare, raw, wrapped = (rate[f"{env_id} {kind}"] for kind in ("bare", "unwrapped", "wrapped"))
+        print(f"| {env_id} | {bare:.0f} | {raw:.0f} | {wrapped:.0f} | {wrapped / bare:.2f} | "
+              f"{100 * (1 - wrapped / raw):.1f}% |")
+    print("\n(c) simulated seconds per wall second (random actions)\n")
+    print("| env | physics rate (Hz) | env step (s) | env steps/s | simulated s / wall s |")
+    print("|---|---|---|---|---|")
+    for env_id in ("sb3_vic/Hopper-VariableGain-v0", "sb3_vic/KukaCircle-VariableGain-v0"):
+        dt = info[env_id]
+        physics = 1000.0 if "Hopper" in env_id else 500.0
+        wrapped = rate[f"{env_id} wrapped"]
+        print(f"| {env_id} | {physics:.0f} | {dt:.4f} | {wrapped:.0f} | {wrapped * dt:.1f} |")
+    for name, (_, dt, physics) in peers.items():
+        print(f"| {name} | {physics:.0f} | {dt:.4f} | {rate[name]:.0f} | {rate[name] * dt:.1f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,77 @@
+"""Wall-clock time and env steps until a TD3 Hopper-VariableGain run first hops: ``python benchmarks/time_to_hop.py``.
+
+"First hops" means: a deterministic evaluation episode (env seed 1000, ground moving) has at
+least two hops of 0.1 s flight or more (``sb3_vic.evaluation.hop_metrics``). The check runs
+every ``--check-every`` env steps; its own time counts. Each seed trains in its own process
+with one torch thread, ``--workers`` side by side, with the packaged zoo config (plus any
+``--hyperparams``), and stops at the first hop or at ``--max-steps``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+import numpy as np
+
+ENV_ID = "sb3_vic/Hopper-VariableGain-v0"
+
+
+def time_to_hop(seed: int, hyperparams: list[str], max_steps: int, check_every: int) -> dict[str, Any]:
+    import torch
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    from sb3_vic.evaluation import episode_metrics, rollout
+    from sb3_vic.train import ALGO_CLASSES, algo_kwargs, build_parser, make_envs, resolve_config
+
+    torch.set_num_threads(1)
+    args = build_parser().parse_args(["--algo", "td3", "--env", ENV_ID, "--seed", str(seed),
+                                      *(["--hyperparams", *hyperparams] if hyperparams else [])])
+    config = resolve_config(args)
+    env = make_envs(config, seed, int(config["hyperparams"].get("n_envs", 1)))
+    model = ALGO_CLASSES["td3"](env=env, seed=seed, device="cpu", verbose=0,
+                                **algo_kwargs(config["hyperparams"], env.action_space.shape[0]))
+
+    class StopAtFirstHop(BaseCallback):
+        hopped_at: int | None = None
+
+        def _on_step(self) -> bool:
+            if self.num_timesteps % check_every:
+                return True
+            if episode_metrics(rollout(self.model, ENV_ID, seed=1000))["hops"] >= 2:
+                self.hopped_at = self.num_timesteps
+                return False
+            return True
+
+    stop = StopAtFirstHop()
+    start = time.perf_counter()
+    model.learn(max_steps, callback=stop)
+    return {"seed": seed, "steps": stop.hopped_at, "seconds": time.perf_counter() - start}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    parser.add_argument("--hyperparams", nargs="+", default=[], metavar="KEY:VALUE")
+    parser.add_argument("--max-steps", type=int, default=60000)
+    parser.add_argument("--check-every", type=int, default=2000)
+    parser.add_argument("--workers", type=int, default=2)
+    args = parser.parse_args()
+    with ProcessPoolExecutor(args.workers) as pool:
+        runs = list(pool.map(time_to_hop, args.seeds, [args.hyperparams] * len(args.seeds),
+                             [args.max_steps] * len(args.seeds), [args.check_every] * len(args.seeds)))
+    hopped = [r for r in runs if r["steps"] is not None]
+    for r in runs:
+        print(f"seed {r['seed']}: " + (f"first hopped after {r['steps']} steps, {r['seconds']:.0f} s" if r["steps"]
+                                       else f"no hop within {args.max_steps} steps ({r['seconds']:.0f} s)"))
+    if len(hopped) == len(runs):
+        print(f"median: {np.median([r['steps'] for r in runs]):.0f} steps, "
+              f"{np.median([r['seconds'] for r in runs]):.0f} s ({len(runs)} seeds, {args.workers} side by side)")
+    print(json.dumps(runs))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,101 @@
+"""Training throughput, measured side by side in one run: ``python benchmarks/training_speed.py``.
+
+(d) ``sb3_vic.train`` against ``rl_zoo3.train`` on the same id and config;
+levers: network size, torch threads, ``train_freq``/``gradient_steps`` and vectorised envs
+through ``sb3_vic.train --hyperparams``; and SBX's TD3 (JAX) with the same hyperparameters
+(``pip install sbx-rl``).
+
+Each row trains ``--steps`` env steps of TD3 on ``--env`` after 1000 random steps and reports
+SB3's own ``time/fps`` (env steps per second of ``learn``, start-up excluded). One run at a
+time, so each gets the whole machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def sb3_vic_fps(env: str, steps: int, hyperparams: list[str], threads: int = 1) -> float:
+    with tempfile.TemporaryDirectory() as folder:
+        subprocess.run([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env", env, "-n", str(steps),
+                        "--eval-freq", "-1", "--no-progress", "-f", folder, "--num-threads", str(threads),
+                        "--hyperparams", "learning_starts:1000", *hyperparams], check=True, capture_output=True)
+        with open(next(Path(folder).rglob("progress.csv"))) as file:
+            return float(list(csv.DictReader(file))[-1]["time/fps"])
+
+
+def zoo_fps(env: str, steps: int, threads: int) -> float:
+    out = subprocess.run([sys.executable, "-m", "rl_zoo3.train", "--algo", "td3", "--env", env, "--gym-packages",
+                          "sb3_vic", "--conf-file", str(ROOT / "zoo_configs" / "td3.yml"), "-n", str(steps),
+                          "--eval-freq", "-1", "--num-threads", str(threads), "-f", tempfile.mkdtemp(),
+                          "--hyperparams", "learning_starts:1000"], check=True, capture_output=True, text=True).stdout
+    return float(re.findall(r"\|\s+fps\s+\|\s+(\d+)", out)[-1])
+
+
+def direct_fps(env: str, steps: int, backend: str) -> float:
+    """TD3 built in this process from ``sbx`` or ``stable_baselines3``, timed after 1200 warm-up steps."""
+    import gymnasium as gym
+    import numpy as np
+    import torch
+    from stable_baselines3.common.noise import NormalActionNoise
+
+    import sb3_vic  # noqa: F401
+
+    if backend == "sbx":
+        from sbx import TD3
+    else:
+        from stable_baselines3 import TD3
+    torch.set_num_threads(1)
+    train_env = gym.make(env)
+    n = train_env.action_space.shape[0]
+    model = TD3("MlpPolicy", train_env, learning_rate=1e-3, buffer_size=200000, learning_starts=1000,
+                batch_size=256, gamma=0.98, train_freq=1, gradient_steps=1, policy_kwargs={"net_arch": [64, 64]},
+                action_noise=NormalActionNoise(np.zeros(n), 0.3 * np.ones(n)), seed=0)
+    model.learn(1200)  # SBX compiles here, outside the timing
+    start = time.perf_counter()
+    model.learn(steps, reset_num_timesteps=False)
+    return steps / (time.perf_counter() - start)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--env", default="sb3_vic/Hopper-VariableGain-v0")
+    parser.add_argument("--steps", type=int, default=6000)
+    parser.add_argument("--skip-sbx", action="store_true")
+    args = parser.parse_args()
+    rows: list[tuple[str, float]] = []
+    env, steps = args.env, args.steps
+    rows.append(("sb3_vic.train, default config ([64, 64], 1 thread)", sb3_vic_fps(env, steps, [])))
+    rows.append(("rl_zoo3.train, same config, 1 thread", zoo_fps(env, steps, 1)))
+    rows.append(("rl_zoo3.train, same config, torch's default threads", zoo_fps(env, steps, -1)))
+    rows.append(("sb3_vic.train, [64, 64], 2 threads", sb3_vic_fps(env, steps, [], threads=2)))
+    rows.append(("sb3_vic.train, [256, 256]", sb3_vic_fps(env, steps, ["policy_kwargs:dict(net_arch=[256,256])"])))
+    rows.append(("sb3_vic.train, [400, 300] (rl_zoo3's PyBullet default)",
+                 sb3_vic_fps(env, steps, ["policy_kwargs:dict(net_arch=[400,300])"])))
+    rows.append(("sb3_vic.train, train_freq 4, gradient_steps 4", sb3_vic_fps(env, steps, ["train_freq:4",
+                                                                                          "gradient_steps:4"])))
+    rows.append(("sb3_vic.train, 2 envs (DummyVecEnv), gradient_steps 2",
+                 sb3_vic_fps(env, steps, ["n_envs:2", "gradient_steps:2"])))
+    if not args.skip_sbx:
+        rows.append(("SB3 TD3 in-process, timed after warm-up, [64, 64]", direct_fps(env, steps, "sb3")))
+        rows.append(("SBX TD3 (JAX) in-process, same hyperparameters, timed after warm-up",
+                     direct_fps(env, steps, "sbx")))
+    base = rows[0][1]
+    print(f"\nTD3 on {env}, {steps} steps after 1000 random ones; env steps/s of learn (SB3's time/fps)\n")
+    print("| setup | env steps/s | vs sb3_vic.train default |")
+    print("|---|---|---|")
+    for name, fps in rows:
+        print(f"| {name} | {fps:.0f} | {fps / base:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
