@@ -15,6 +15,7 @@ action onto the command.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -122,8 +123,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         """The reward of the env step just taken, term by term; the reward is their sum."""
         raise NotImplementedError
 
-    def _feedforward_torque(self, q: np.ndarray) -> np.ndarray | None:
-        """The robot's own feedforward torque (Nm), added under every parametrisation."""
+    def _feedforward_torque(self, q: np.ndarray) -> Sequence[float] | None:
+        """The robot's own feedforward torque (Nm, one per joint), added under every parametrisation."""
         return None
 
     def _read_state(self) -> None:
@@ -145,7 +146,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
         """Actuated joint positions (rad) and velocities (rad/s), each shape ``(n_joints,)``."""
         states = p.getJointStates(self.robot, self.joint_ids, physicsClientId=self._client)
-        return np.array([s[0] for s in states]), np.array([s[1] for s in states])
+        both = np.array([value for state in states for value in state[:2]])  # one array: q0, dq0, q1, dq1, ...
+        return both[0::2], both[1::2]
 
     def impedance_torque(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
         """The law for the command in force, clipped to the torque-speed envelope; Nm, shape ``(n_joints,)``."""
@@ -161,24 +163,25 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         return np.minimum(np.maximum(tau, -limit), limit)  # np.clip is several times slower on tiny arrays
 
     def _zero_command(self) -> dict[str, np.ndarray]:
-        zeros = np.zeros(self.n_joints)
-        return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": zeros}
+        return dict(zip(COMMAND_KEYS, np.zeros((len(COMMAND_KEYS), self.n_joints))))
 
     def _validated_command(self, action: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         if not isinstance(action, dict) or set(action) != set(COMMAND_KEYS):
             got = sorted(action) if isinstance(action, dict) else type(action).__name__
             raise ValueError(f"the command must be a dict with keys {list(COMMAND_KEYS)}, got {got}")
-        command = {}
-        for key in COMMAND_KEYS:
-            value = np.asarray(action[key], dtype=np.float64)
-            if value.shape != (self.n_joints,):
-                raise ValueError(f"command[{key!r}] must have shape ({self.n_joints},), got {value.shape}")
-            if not np.all(np.isfinite(value)):
-                raise ValueError(f"command[{key!r}] must be finite, got {value}")
-            command[key] = value
-        if np.any(command["kp"] < 0) or np.any(command["kd"] < 0):
-            raise ValueError(f"gains must be >= 0, got kp={command['kp']}, kd={command['kd']}")
-        return command
+        try:
+            stacked = np.array([action[key] for key in COMMAND_KEYS], dtype=np.float64)
+        except (TypeError, ValueError):
+            stacked = None
+        if stacked is None or stacked.shape != (len(COMMAND_KEYS), self.n_joints):
+            shapes = {key: np.shape(action[key]) for key in COMMAND_KEYS}
+            raise ValueError(f"each command entry must have shape ({self.n_joints},), got {shapes}")
+        if not np.isfinite(stacked).all():
+            bad = [key for key, row in zip(COMMAND_KEYS, stacked) if not np.isfinite(row).all()]
+            raise ValueError(f"command entries must be finite, got {({key: action[key] for key in bad})}")
+        if (stacked[1:3] < 0).any():
+            raise ValueError(f"gains must be >= 0, got kp={stacked[1]}, kd={stacked[2]}")
+        return dict(zip(COMMAND_KEYS, stacked))  # rows of a fresh array: safe to hand out in info
 
     # --- gymnasium API ------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -218,8 +221,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
 
     def _info(self) -> dict[str, Any]:
         c = self._command
-        return {"q_des": c["q_des"].copy(), "kp": c["kp"].copy(), "kd": c["kd"].copy(),
-                "q": self._q, "tau": self._tau.copy(), **self._step_info()}
+        return {"q_des": c["q_des"], "kp": c["kp"], "kd": c["kd"], "q": self._q, "tau": self._tau,
+                **self._step_info()}
 
     def render(self) -> np.ndarray | None:
         """An RGB frame, shape ``(240, 320, 3)`` uint8, in ``rgb_array`` mode; ``None`` otherwise."""

@@ -177,8 +177,11 @@ class HopperEnv(ImpedanceEnv):
         return p.getContactPoints(self.robot, self._ground, physicsClientId=self._client)
 
     def _after_physics_step(self, substep: int) -> None:
-        force = sum(c[9] for c in self._contacts())
-        self._peak_force = max(self._peak_force, force)
+        contacts = p.getContactPoints(self.robot, self._ground, physicsClientId=self._client)
+        if contacts:
+            force = sum(c[9] for c in contacts)
+            if force > self._peak_force:
+                self._peak_force = force
         self._tau_sum += self._tau
 
     def base_state(self) -> tuple[float, float]:

@@ -164,16 +164,16 @@ class KukaCircleEnv(ImpedanceEnv):
                 break
 
     # --- kinematics and contact ---------------------------------------------------------
+    def tool_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Tool tip position (m, world frame), tool axis (unit vector) and the last link's velocity (m/s)."""
+        state = p.getLinkState(self.robot, self._tool, computeLinkVelocity=True, computeForwardKinematics=True,
+                               physicsClientId=self._client)
+        axis = np.array(p.getMatrixFromQuaternion(state[5]))[2::3]  # the rotation matrix's third column
+        return np.array(state[4]) + TOOL_OFFSET * axis, axis, np.array(state[6])
+
     def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Tool tip position (m, world frame, shape ``(3,)``) and tool axis (unit vector)."""
-        state = p.getLinkState(self.robot, self._tool, computeForwardKinematics=True, physicsClientId=self._client)
-        axis = np.array(p.getMatrixFromQuaternion(state[5])).reshape(3, 3)[:, 2]
-        return np.array(state[4]) + TOOL_OFFSET * axis, axis
-
-    def tool_velocity(self) -> np.ndarray:
-        """Linear velocity of the last link, m/s, shape ``(3,)``."""
-        state = p.getLinkState(self.robot, self._tool, computeLinkVelocity=True, physicsClientId=self._client)
-        return np.array(state[6])
+        return self.tool_state()[:2]
 
     def closest_circle_point(self, position: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The circle's point closest to ``position`` (m) and the desired velocity there (m/s)."""
@@ -193,15 +193,14 @@ class KukaCircleEnv(ImpedanceEnv):
             else:
                 self._other_contact = True
 
-    def _feedforward_torque(self, q: np.ndarray) -> np.ndarray:
-        return np.array(p.calculateInverseDynamics(self.robot, q.tolist(), self._zeros, self._zeros,
-                                                   physicsClientId=self._client))
+    def _feedforward_torque(self, q: np.ndarray) -> list[float]:
+        return p.calculateInverseDynamics(self.robot, q.tolist(), self._zeros, self._zeros, physicsClientId=self._client)
 
     def _read_state(self) -> None:
         super()._read_state()
         self._measure_contacts()
-        self._tip, self._axis = self.tool_pose()
-        self._tip_velocity = self.tool_velocity()
+        self._tip, self._axis, self._tip_velocity = self.tool_state()
+        self._circle_point, self._circle_velocity = self.closest_circle_point(self._tip)
 
     # --- observation and reward ---------------------------------------------------------
     def _observe(self) -> np.ndarray:
@@ -209,8 +208,7 @@ class KukaCircleEnv(ImpedanceEnv):
 
     def _reward_terms(self) -> dict[str, float]:
         w = self.weights
-        tip, axis = self._tip, self._axis
-        point, v_des = self.closest_circle_point(tip)
+        tip, axis, point, v_des = self._tip, self._axis, self._circle_point, self._circle_velocity
         in_contact = self._force > 0.0
         force_error = min(abs(self._force - self.target_force) / self.target_force, 2.0)
         return {
@@ -223,8 +221,7 @@ class KukaCircleEnv(ImpedanceEnv):
         }
 
     def _step_info(self) -> dict[str, Any]:
-        tip = self._tip
-        point, _ = self.closest_circle_point(tip)
+        tip, point = self._tip, self._circle_point
         return {"table_height": self.table_height, "table_friction": self.table_friction,
                 "table_stiffness": self.table_stiffness, "ee_force": self._force,
                 "ee_position": tip, "circle_error": float(np.linalg.norm(tip - point)),
