@@ -1,7 +1,8 @@
 """Wall-clock time and env steps until a TD3 Hopper-VariableGain run first hops: ``python benchmarks/time_to_hop.py``.
 
 "First hops" means: a deterministic evaluation episode (env seed 1000, ground moving) has at
-least two hops of 0.1 s flight or more (``sb3_vic.evaluation.hop_metrics``). The check runs
+least two hops (flights of 0.1 s or more, ``sb3_vic.evaluation.hop_metrics``) whose mean jump
+height is at least ``MIN_JUMP_HEIGHT`` (a freshly initialised policy can bounce, not hop). The check runs
 every ``--check-every`` env steps; its own time counts. Each seed trains in its own process
 with one torch thread, ``--workers`` side by side, with the packaged zoo config (plus any
 ``--hyperparams``), and stops at the first hop or at ``--max-steps``.
@@ -18,21 +19,22 @@ from typing import Any
 import numpy as np
 
 ENV_ID = "sb3_vic/Hopper-VariableGain-v0"
+MIN_JUMP_HEIGHT = 0.1  # m, the base's apex over the stretched standing height
 
 
-def time_to_hop(seed: int, hyperparams: list[str], max_steps: int, check_every: int) -> dict[str, Any]:
+def time_to_hop(seed: int, hyperparams: list[str], max_steps: int, check_every: int, backend: str) -> dict[str, Any]:
     import torch
     from stable_baselines3.common.callbacks import BaseCallback
 
     from sb3_vic.evaluation import episode_metrics, rollout
-    from sb3_vic.train import ALGO_CLASSES, algo_kwargs, build_parser, make_envs, resolve_config
+    from sb3_vic.train import algo_class, algo_kwargs, build_parser, make_envs, resolve_config
 
     torch.set_num_threads(1)
-    args = build_parser().parse_args(["--algo", "td3", "--env", ENV_ID, "--seed", str(seed),
+    args = build_parser().parse_args(["--algo", "td3", "--env", ENV_ID, "--seed", str(seed), "--backend", backend,
                                       *(["--hyperparams", *hyperparams] if hyperparams else [])])
     config = resolve_config(args)
     env = make_envs(config, seed, int(config["hyperparams"].get("n_envs", 1)))
-    model = ALGO_CLASSES["td3"](env=env, seed=seed, device="cpu", verbose=0,
+    model = algo_class("td3", backend)(env=env, seed=seed, device="cpu", verbose=0,
                                 **algo_kwargs(config["hyperparams"], env.action_space.shape[0]))
 
     class StopAtFirstHop(BaseCallback):
@@ -41,7 +43,8 @@ def time_to_hop(seed: int, hyperparams: list[str], max_steps: int, check_every: 
         def _on_step(self) -> bool:
             if self.num_timesteps % check_every:
                 return True
-            if episode_metrics(rollout(self.model, ENV_ID, seed=1000))["hops"] >= 2:
+            metrics = episode_metrics(rollout(self.model, ENV_ID, seed=1000))
+            if metrics["hops"] >= 2 and metrics["jump_height_mean"] >= MIN_JUMP_HEIGHT:
                 self.hopped_at = self.num_timesteps
                 return False
             return True
@@ -59,10 +62,12 @@ def main() -> None:
     parser.add_argument("--max-steps", type=int, default=60000)
     parser.add_argument("--check-every", type=int, default=2000)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--backend", default="sb3", help="sb3 or sbx")
     args = parser.parse_args()
     with ProcessPoolExecutor(args.workers) as pool:
         runs = list(pool.map(time_to_hop, args.seeds, [args.hyperparams] * len(args.seeds),
-                             [args.max_steps] * len(args.seeds), [args.check_every] * len(args.seeds)))
+                             [args.max_steps] * len(args.seeds), [args.check_every] * len(args.seeds),
+                             [args.backend] * len(args.seeds)))
     hopped = [r for r in runs if r["steps"] is not None]
     for r in runs:
         print(f"seed {r['seed']}: " + (f"first hopped after {r['steps']} steps, {r['seconds']:.0f} s" if r["steps"]

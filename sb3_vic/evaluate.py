@@ -24,17 +24,13 @@ import yaml
 from PIL import Image
 from rich.console import Console
 from rich.table import Table
-from stable_baselines3 import DDPG, TD3
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from sb3_vic import plots
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.evaluation import Episode, episode_metrics, rollout
-from sb3_vic.train import resolve_env_id
-
-ALGO_CLASSES: dict[str, type[BaseAlgorithm]] = {"ddpg": DDPG, "td3": TD3}
-
+from sb3_vic.train import algo_class, resolve_env_id
 
 def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
                 ) -> tuple[BaseAlgorithm, str, dict[str, Any], VecNormalize | None]:
@@ -48,7 +44,7 @@ def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
         raise ConfigError(f"no config.yml beside {model_path}: pass --env")
     env_id = resolve_env_id(env_id or config["env_id"])
     kwargs = {**config.get("env_kwargs", {}), **env_kwargs}
-    model = ALGO_CLASSES[config.get("algo", "td3")].load(model_path, device="cpu")
+    model = algo_class(config.get("algo", "td3"), config.get("backend", "sb3")).load(model_path, device="cpu")
     normalizer = None
     stats = next((p for p in (model_path.parent / "vecnormalize.pkl",
                               model_path.parent / "checkpoint" / "vecnormalize.pkl") if p.is_file()), None)

@@ -37,7 +37,19 @@ import sb3_vic
 from sb3_vic.callbacks import ImpedanceFigureCallback, ImpedanceLoggerCallback
 from sb3_vic.config import ALGOS, ConfigError, entry_for, load_config, packaged_config, parse_key_values, parse_value
 
-ALGO_CLASSES: dict[str, type[BaseAlgorithm]] = {"ddpg": DDPG, "td3": TD3}
+BACKENDS = ("sb3", "sbx")
+
+
+def algo_class(algo: str, backend: str = "sb3") -> type[BaseAlgorithm]:
+    """SB3's (PyTorch) or SBX's (JAX, ``pip install "sb3_vic[sbx]"``) class for ``algo``."""
+    if backend == "sbx":
+        try:
+            import sbx
+        except ImportError:
+            raise ConfigError('--backend sbx needs SBX and JAX: pip install "sb3_vic[sbx]"') from None
+        return {"ddpg": sbx.DDPG, "td3": sbx.TD3}[algo]
+    return {"ddpg": DDPG, "td3": TD3}[algo]
+
 CHECKPOINT = "checkpoint"  # a run's sub-folder for an interrupted training
 NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
 
@@ -58,6 +70,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--num-threads", type=int, default=1, help="torch threads (-1: torch's default)")
     parser.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     parser.add_argument("--device", default="auto")
+    parser.add_argument("--backend", default="sb3", help="sb3 (PyTorch, default) or sbx (JAX: about 1.6x faster here)")
     return parser
 
 
@@ -78,6 +91,9 @@ def resolve_config(args: argparse.Namespace) -> dict[str, Any]:
         raise ConfigError("--algo and --env are required (or --resume RUN_DIR)")
     if args.algo not in ALGOS:
         raise ConfigError(f"unknown algorithm {args.algo!r}; choose one of {', '.join(ALGOS)}")
+    if args.backend not in BACKENDS:
+        raise ConfigError(f"unknown backend {args.backend!r}; choose one of {', '.join(BACKENDS)}")
+    algo_class(args.algo, args.backend)  # SBX installed?
     env_id = resolve_env_id(args.env)
     path = Path(args.conf_file) if args.conf_file else packaged_config(args.algo)
     hyperparams = entry_for(load_config(path), env_id, path)
@@ -87,7 +103,7 @@ def resolve_config(args: argparse.Namespace) -> dict[str, Any]:
     n_timesteps = hyperparams["n_timesteps"]
     if isinstance(n_timesteps, bool) or not isinstance(n_timesteps, (int, float)) or n_timesteps < 1:
         raise ConfigError(f"n_timesteps must be a positive number, got {n_timesteps!r}")
-    return {"algo": args.algo, "env_id": env_id, "seed": args.seed, "conf_file": str(path),
+    return {"algo": args.algo, "backend": args.backend, "env_id": env_id, "seed": args.seed, "conf_file": str(path),
             "env_kwargs": parse_key_values(args.env_kwargs, "--env-kwargs"), "hyperparams": hyperparams,
             "sb3_vic_version": sb3_vic.__version__}
 
@@ -173,7 +189,7 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
             normalize_kwargs = hyperparams["normalize"] if isinstance(hyperparams["normalize"], dict) else {}
             env = VecNormalize(env, **normalize_kwargs)
         eval_env = VecNormalize(eval_env, training=False, norm_reward=False)
-    algo = ALGO_CLASSES[config["algo"]]
+    algo = algo_class(config["algo"], config.get("backend", "sb3"))
     if resume:
         model = algo.load(checkpoint / "model.zip", env=env, device=device)
         model.load_replay_buffer(checkpoint / "replay_buffer.pkl")

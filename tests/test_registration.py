@@ -61,13 +61,17 @@ def test_make_with_module_prefix_needs_no_prior_import():
     assert out.strip().endswith("(4,)")
 
 
-@pytest.mark.parametrize("env_id", sorted(HOPPER_IDS))
+@pytest.mark.parametrize("env_id", sb3_vic.registered_ids())
 def test_seeded_runs_are_deterministic(env_id):
-    actions = np.random.default_rng(1).uniform(-1, 1, (200, HOPPER_IDS[env_id][2]))
-    obs_a, rewards_a, infos_a = rollout(gym.make(env_id), actions, seed=7)
+    """Every id: the same seed and actions give identical observations, rewards and randomisation."""
+    env = gym.make(env_id)
+    actions = np.random.default_rng(1).uniform(-1, 1, (150, env.action_space.shape[0]))
+    obs_a, rewards_a, infos_a = rollout(env, actions, seed=7)
     obs_b, rewards_b, infos_b = rollout(gym.make(env_id), actions, seed=7)
     np.testing.assert_array_equal(obs_a, obs_b)
     np.testing.assert_array_equal(rewards_a, rewards_b)
-    assert [i["ground_height"] for i in infos_a] == [i["ground_height"] for i in infos_b]
+    keys = ("ground_height",) if "Hopper" in env_id else ("table_height", "table_friction", "table_stiffness")
+    for key in keys:
+        assert [i[key] for i in infos_a] == [i[key] for i in infos_b]
     obs_c, _, _ = rollout(gym.make(env_id), actions, seed=8)
     assert not np.array_equal(obs_a[0], obs_c[0])

@@ -84,3 +84,21 @@ def test_rl_zoo3_trains_on_our_config_unchanged(tmp_path):
         capture_output=True, text=True, cwd=tmp_path)
     assert result.returncode == 0, result.stderr[-3000:]
     assert list(tmp_path.rglob("*Hopper-VariableGain-v0.zip"))
+
+
+def test_unknown_backend_is_a_one_line_error():
+    result = run_cli("--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--backend", "tf")
+    assert result.returncode != 0 and "Traceback" not in result.stderr
+    assert "unknown backend 'tf'; choose one of sb3, sbx" in result.stderr
+
+
+def test_sbx_backend_trains_and_evaluates(tmp_path):
+    pytest.importorskip("sbx")
+    from sb3_vic.evaluate import main as evaluate
+
+    main(["--algo", "td3", "--backend", "sbx", "--env", "sb3_vic/Hopper-VariableGain-v0", "-f", str(tmp_path),
+          *SHORT])
+    run = tmp_path / "td3" / "Hopper-VariableGain-v0_1"
+    assert yaml.safe_load((run / "config.yml").read_text())["backend"] == "sbx"
+    evaluate(["--model", str(run / "final_model.zip"), "--episodes", "1", "--out", str(tmp_path / "eval")])
+    assert (tmp_path / "eval" / "metrics.json").exists()
