@@ -5,7 +5,7 @@ least two hops (flights of 0.1 s or more, ``sb3_vic.evaluation.hop_metrics``) wh
 height is at least ``MIN_JUMP_HEIGHT`` (a freshly initialised policy can bounce, not hop). The check runs
 every ``--check-every`` env steps; its own time counts. Each seed trains in its own process
 with one torch thread, ``--workers`` side by side, with the packaged zoo config (plus any
-``--hyperparams``), and stops at the first hop or at ``--max-steps``.
+``--hyperparams`` and ``--env-kwargs``), and stops at the first hop or at ``--max-steps``.
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ ENV_ID = "sb3_vic/Hopper-VariableGain-v0"
 MIN_JUMP_HEIGHT = 0.1  # m, the base's apex over the stretched standing height
 
 
-def time_to_hop(seed: int, hyperparams: list[str], max_steps: int, check_every: int, backend: str) -> dict[str, Any]:
+def time_to_hop(seed: int, hyperparams: list[str], env_kwargs: list[str], max_steps: int, check_every: int,
+                backend: str) -> dict[str, Any]:
     import torch
     from stable_baselines3.common.callbacks import BaseCallback
 
@@ -31,7 +32,8 @@ def time_to_hop(seed: int, hyperparams: list[str], max_steps: int, check_every: 
 
     torch.set_num_threads(1)
     args = build_parser().parse_args(["--algo", "td3", "--env", ENV_ID, "--seed", str(seed), "--backend", backend,
-                                      *(["--hyperparams", *hyperparams] if hyperparams else [])])
+                                      *(["--hyperparams", *hyperparams] if hyperparams else []),
+                                      *(["--env-kwargs", *env_kwargs] if env_kwargs else [])])
     config = resolve_config(args)
     env = make_envs(config, seed, int(config["hyperparams"].get("n_envs", 1)))
     model = algo_class("td3", backend)(env=env, seed=seed, device="cpu", verbose=0,
@@ -43,7 +45,7 @@ def time_to_hop(seed: int, hyperparams: list[str], max_steps: int, check_every: 
         def _on_step(self) -> bool:
             if self.num_timesteps % check_every:
                 return True
-            metrics = episode_metrics(rollout(self.model, ENV_ID, seed=1000))
+            metrics = episode_metrics(rollout(self.model, ENV_ID, seed=1000, env_kwargs=config["env_kwargs"]))
             if metrics["hops"] >= 2 and metrics["jump_height_mean"] >= MIN_JUMP_HEIGHT:
                 self.hopped_at = self.num_timesteps
                 return False
@@ -59,6 +61,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--hyperparams", nargs="+", default=[], metavar="KEY:VALUE")
+    parser.add_argument("--env-kwargs", nargs="+", default=[], metavar="KEY:VALUE", help="e.g. decimation:8")
     parser.add_argument("--max-steps", type=int, default=60000)
     parser.add_argument("--check-every", type=int, default=2000)
     parser.add_argument("--workers", type=int, default=2)
@@ -66,6 +69,7 @@ def main() -> None:
     args = parser.parse_args()
     with ProcessPoolExecutor(args.workers) as pool:
         runs = list(pool.map(time_to_hop, args.seeds, [args.hyperparams] * len(args.seeds),
+                             [args.env_kwargs] * len(args.seeds),
                              [args.max_steps] * len(args.seeds), [args.check_every] * len(args.seeds),
                              [args.backend] * len(args.seeds)))
     hopped = [r for r in runs if r["steps"] is not None]
