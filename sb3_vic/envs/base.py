@@ -251,3 +251,11 @@ def ordered_pair(name: str, value: Any, minimum: float) -> tuple[float, float]:
     if not (np.isfinite(low) and np.isfinite(high)) or low > high or low < minimum:
         raise ValueError(f"{name} must be a finite pair with {minimum} <= low <= high, got {value!r}")
     return low, high
+
+
+def nonnegative(**values: float) -> dict[str, float]:
+    """``values`` as floats; ValueError naming the first that is not a finite number >= 0."""
+    for name, value in values.items():
+        if not (np.isfinite(value) and value >= 0):
+            raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+    return {name: float(value) for name, value in values.items()}

@@ -9,7 +9,7 @@ import numpy as np
 import pybullet as p
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv, ordered_pair
+from sb3_vic.envs.base import ImpedanceEnv, nonnegative, ordered_pair
 
 SEGMENT_LENGTH = 0.16  # m, hip to knee and knee to foot centre
 FOOT_RADIUS = 0.025  # m
@@ -83,14 +83,11 @@ class HopperEnv(ImpedanceEnv):
         self.ground_range = ordered_pair("ground_range", ground_range, minimum=-np.inf)
         self.ground_change_interval = ordered_pair("ground_change_interval", ground_change_interval, minimum=1e-3)
         self.randomize_ground = bool(randomize_ground)
-        for name, value in (("height_weight", height_weight), ("flight_weight", flight_weight),
-                            ("impact_weight", impact_weight), ("impact_threshold", impact_threshold),
-                            ("smoothness_weight", smoothness_weight)):
-            if not np.isfinite(value) or value < 0:
-                raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
-        self.weights = {"height": float(height_weight), "flight": float(flight_weight),
-                        "impact": float(impact_weight), "smoothness": float(smoothness_weight)}
-        self.impact_threshold = float(impact_threshold)
+        w = nonnegative(height_weight=height_weight, flight_weight=flight_weight, impact_weight=impact_weight,
+                        smoothness_weight=smoothness_weight, impact_threshold=impact_threshold)
+        self.weights = {"height": w["height_weight"], "flight": w["flight_weight"], "impact": w["impact_weight"],
+                        "smoothness": w["smoothness_weight"]}
+        self.impact_threshold = w["impact_threshold"]
         super().__init__(
             q_low=np.array([-1.2, -2.4]),
             q_high=np.array([1.2, 2.4]),

@@ -9,7 +9,7 @@ import pybullet as p
 import pybullet_data
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv, ordered_pair
+from sb3_vic.envs.base import ImpedanceEnv, nonnegative, ordered_pair
 
 # KUKA LWR 4+ limits, applied to pybullet's kuka_iiwa model.
 LWR_JOINT_LIMITS = np.deg2rad([170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 170.0])  # rad, symmetric
@@ -106,12 +106,11 @@ class KukaCircleEnv(ImpedanceEnv):
                        for name, (value, minimum) in ranges.items()}
         if sum(r is not None for r in self.ranges.values()) > 1:
             raise ValueError("set at most one of table_height_range, friction_range and stiffness_range")
-        weights = {"distance": distance_weight, "velocity": velocity_weight, "orientation": orientation_weight,
-                   "contact": contact_bonus, "force": force_weight, "link_contact": link_contact_penalty}
-        for name, value in weights.items():
-            if not (np.isfinite(value) and value >= 0):
-                raise ValueError(f"the {name} weight must be a finite number >= 0, got {value!r}")
-        self.weights = {k: float(v) for k, v in weights.items()}
+        w = nonnegative(distance_weight=distance_weight, velocity_weight=velocity_weight,
+                        orientation_weight=orientation_weight, contact_bonus=contact_bonus, force_weight=force_weight,
+                        link_contact_penalty=link_contact_penalty)
+        self.weights = dict(zip(("distance", "velocity", "orientation", "contact", "force", "link_contact"),
+                                w.values()))
         self.circle = CIRCLES[circle]
         self.target_force = float(target_force)
         self.angular_velocity = float(angular_velocity)
