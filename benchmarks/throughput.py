@@ -75,7 +75,7 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
     rng = np.random.default_rng(0)
-    rows, loops, info = [], {}, {}
+    loops, info = {}, {}
     for task in ("Hopper", "KukaCircle"):
         for control in ("Torque", "FixedGain", "VariableGain"):
             env_id = f"sb3_vic/{task}-{control}-v0"
@@ -112,7 +112,8 @@ def main() -> None:
 
     rate = best_rate(loops, args.steps, args.repeats)
     print(f"\n(a, b) env steps/s, best of {args.repeats} rounds of {args.steps} random-action steps\n")
-    print("| env id | bare loop | unwrapped | wrapped | wrapped / bare (goal >= 0.85) | wrapper overhead (goal <= 5%) |")
+    print("| env id | bare loop | unwrapped | wrapped | wrapped / bare (goal >= 0.85) "
+          "| wrapper overhead (goal <= 5%) |")
     print("|---|---|---|---|---|---|")
     for env_id in info:
         bare, raw, wrapped = (rate[f"{env_id} {kind}"] for kind in ("bare", "unwrapped", "wrapped"))

@@ -1,4 +1,4 @@
-"""See what a trained policy does: ``python -m sb3_vic.evaluate --model logs/td3/Hopper-VariableGain-v0_1/best_model.zip``.
+"""See what a trained policy does: ``python -m sb3_vic.evaluate --model RUN_DIR/best_model.zip``.
 
 Runs deterministic episodes on seeds ``seed, seed+1, ...`` and prints a table of the return,
 each reward term's return and the robot's metrics (hopper: hops, jump height, peak impact
@@ -31,6 +31,7 @@ from sb3_vic import plots
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.evaluation import Episode, episode_metrics, rollout
 from sb3_vic.train import algo_class, resolve_env_id
+
 
 def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
                 ) -> tuple[BaseAlgorithm, str, dict[str, Any], VecNormalize | None]:

@@ -23,12 +23,12 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 import yaml
 from scipy import stats
 
 from sb3_vic import plots  # noqa: F401  (selects matplotlib's offscreen backend)
-import matplotlib.pyplot as plt  # noqa: E402
 
 RESAMPLES = 10_000
 

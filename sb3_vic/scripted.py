@@ -21,8 +21,8 @@ import pybullet as p
 
 import sb3_vic  # noqa: F401  (registers the ids)
 from sb3_vic.config import ConfigError, parse_key_values
-from sb3_vic.evaluation import circle_metrics
 from sb3_vic.envs.kuka_circle import HOME, LWR_JOINT_LIMITS, TOOL_OFFSET, KukaCircleEnv
+from sb3_vic.evaluation import circle_metrics
 from sb3_vic.wrappers import VariableGainPD
 
 DOWN = (1.0, 0.0, 0.0, 0.0)  # quaternion (x, y, z, w): the tool's z axis pointing straight down

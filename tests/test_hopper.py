@@ -2,12 +2,11 @@
 
 import numpy as np
 import pytest
+from conftest import rollout
 
 from sb3_vic.envs import HopperEnv
 from sb3_vic.envs.hopper import STRETCHED_HEIGHT
 from sb3_vic.wrappers import FixedGainPD
-
-from conftest import rollout
 
 
 def random_actions(n, dim=2, seed=0):

@@ -4,12 +4,11 @@ import gymnasium as gym
 import numpy as np
 import pybullet as p
 import pytest
+from conftest import rollout
 
 from sb3_vic.envs import KukaCircleEnv
 from sb3_vic.envs.kuka_circle import HOME, KUKA_DAMPING, LWR_JOINT_LIMITS, TOOL_OFFSET
 from sb3_vic.scripted import DOWN, run_episode
-
-from conftest import rollout
 
 KUKA_IDS = [i for i in __import__("sb3_vic").registered_ids() if "Kuka" in i]
 

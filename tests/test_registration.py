@@ -6,13 +6,12 @@ import sys
 import gymnasium as gym
 import numpy as np
 import pytest
+from conftest import rollout
 from gymnasium.utils.env_checker import check_env as gymnasium_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import sb3_vic
 from sb3_vic.wrappers import FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
-
-from conftest import rollout
 
 HOPPER_IDS = {
     "sb3_vic/Hopper-Torque-v0": (TorqueControl, False, 2),

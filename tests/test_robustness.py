@@ -1,6 +1,5 @@
 """Bad input, configs that try to run code, divergence, interruption and determinism."""
 
-import os
 import signal
 import subprocess
 import sys
@@ -11,14 +10,12 @@ import gymnasium as gym
 import numpy as np
 import pytest
 import torch
-import yaml
+from conftest import rollout
 from stable_baselines3 import TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_vic.config import ConfigError, entry_for, load_config, parse_value
 from sb3_vic.train import main
-
-from conftest import rollout
 
 FAST = ["--eval-freq", "-1", "--no-progress", "--hyperparams", "learning_starts:100", "batch_size:32",
         "--env-kwargs", "episode_duration:0.2"]

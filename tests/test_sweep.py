@@ -27,7 +27,8 @@ def test_grid_expansion():
         {"env": "sb3_vic/Hopper-FixedGain-v0", "env_kwargs": {"kp": [1.0, 5.0]}, "seeds": [7]}]}
     trials = expand(sweep)
     assert len(trials) == 2 * (3 + 2)
-    assert {t.arm for t in trials} == {"td3 Hopper-Torque-v0", "ddpg Hopper-Torque-v0", "td3 Hopper-FixedGain-v0 kp=1.0",
+    assert {t.arm for t in trials} == {"td3 Hopper-Torque-v0", "ddpg Hopper-Torque-v0",
+                                       "td3 Hopper-FixedGain-v0 kp=1.0",
                                        "td3 Hopper-FixedGain-v0 kp=5.0", "ddpg Hopper-FixedGain-v0 kp=1.0",
                                        "ddpg Hopper-FixedGain-v0 kp=5.0"}
     assert len({t.name for t in trials}) == len(trials)
@@ -94,7 +95,8 @@ def test_report_numbers_match_a_hand_computation(tmp_path):
     low, high = rows["A"]["mean_ci"]
     assert 1.0 <= low < 4.0 < high <= 10.0
     text = (out / "report.md").read_text()
-    assert "| A | 4 | 4.0 [" in text and "| 50% |" in text and "| B | 3 | 5.0 [5.0, 5.0] | 5.0 [5.0, 5.0] | 100% |" in text
+    assert "| A | 4 | 4.0 [" in text and "| 50% |" in text
+    assert "| B | 3 | 5.0 [5.0, 5.0] | 5.0 [5.0, 5.0] | 100% |" in text
     for name in ("final_scores.png", "learning_curves.png", "best_runs.png"):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
 

@@ -7,10 +7,10 @@ Every action parametrisation of the paper is a special case of the law
 where ``tau_comp`` is the robot's own feedforward (gravity compensation on the arm, zero
 on the hopper) and ``tau_lim`` the motor's torque-speed envelope: ``tau_max`` when braking,
 ``tau_max * max(0, 1 - |dq| / max_joint_velocity)`` when driving the joint in the direction
-it already moves (a DC motor at its voltage limit; no envelope if ``max_joint_velocity`` is None). An :class:`ImpedanceEnv` takes that command as its action (a ``Dict`` of
-four per-joint arrays), holds it for ``decimation`` physics steps and re-evaluates the law
-at each of them. The wrappers in :mod:`sb3_vic.wrappers` map a policy's ``[-1, 1]``
-action onto the command.
+it already moves (a DC motor at its voltage limit; no envelope if ``max_joint_velocity`` is
+None). An :class:`ImpedanceEnv` takes that command as its action (a ``Dict`` of four per-joint
+arrays), holds it for ``decimation`` physics steps and re-evaluates the law at each of them.
+The wrappers in :mod:`sb3_vic.wrappers` map a policy's ``[-1, 1]`` action onto the command.
 """
 
 from __future__ import annotations

@@ -61,8 +61,9 @@ class KukaCircleEnv(ImpedanceEnv):
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
     (m), ``friction_range`` (Coulomb coefficient) and ``stiffness_range`` (N/m; the contact
     damping is set to ``2 sqrt(k * 1 kg)``). pybullet applies the stiffness at each contact
-    point, and the flat tool rests on up to four, so under the tool the table is up to 4k stiff. Left at None, the table is 0.9 m high, friction
-    0.5 and rigid (``info["table_stiffness"]`` is then ``inf``).
+    point, and the flat tool rests on up to four, so under the tool the table is up to 4k stiff.
+    Left at None, the table is 0.9 m high, friction 0.5 and rigid (``info["table_stiffness"]``
+    is then ``inf``).
 
     Args:
         circle: which of the six ``CIRCLES`` to draw (0-5).
@@ -193,7 +194,8 @@ class KukaCircleEnv(ImpedanceEnv):
                 self._other_contact = True
 
     def _feedforward_torque(self, q: np.ndarray) -> list[float]:
-        return p.calculateInverseDynamics(self.robot, q.tolist(), self._zeros, self._zeros, physicsClientId=self._client)
+        return p.calculateInverseDynamics(self.robot, q.tolist(), self._zeros, self._zeros,
+                                          physicsClientId=self._client)
 
     def _read_state(self) -> None:
         super()._read_state()
