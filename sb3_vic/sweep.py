@@ -174,7 +174,11 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
                 ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
                 for ref in ready:
                     trial, tries = running.pop(ref)
-                    record = ray.get(ref)
+                    try:
+                        record = ray.get(ref)
+                    except ray.exceptions.RayError as error:  # the worker itself died (e.g. a segfault)
+                        record = {"trial": trial.name, "arm": trial.arm, "seed": trial.seed, "status": "failed",
+                                  "error": f"{type(error).__name__}: {error}"[:2000]}
                     if record["status"] == "done":
                         counts["done"] += 1
                     elif tries < retries:
