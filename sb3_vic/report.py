@@ -84,14 +84,26 @@ def markdown(rows: list[dict], solved: float) -> str:
     return "\n".join(lines)
 
 
+def short_labels(names: list[str]) -> list[str]:
+    """Tick labels: ``"td3 Hopper-FixedGain-v0 kp=5.0"`` -> ``"FixedGain\nkp=5.0"`` (the algo kept if they differ)."""
+    algos = {name.split(" ")[0] for name in names}
+    labels = []
+    for name in names:
+        algo, env, *kwargs = name.split(" ")
+        control = env.removesuffix("-v0").split("-", 1)[-1]
+        labels.append("\n".join(([algo] if len(algos) > 1 else []) + [control, *kwargs]))
+    return labels
+
+
 def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
     names = list(arms)
+    ticks = short_labels(names)
     fig, ax = plt.subplots(figsize=(max(6.0, 1.2 * len(names)), 4.0))
     for i, arm in enumerate(names):
         finals = [t["final"] for t in arms[arm]]
         ax.scatter(np.full(len(finals), i) + np.linspace(-0.15, 0.15, len(finals)), finals, s=18)
         ax.hlines(np.mean(finals), i - 0.3, i + 0.3, color="k")
-    ax.set_xticks(range(len(names)), [n.replace(" ", "\n", 2) for n in names], fontsize=7)
+    ax.set_xticks(range(len(names)), ticks, fontsize=8)
     ax.set_ylabel("final evaluation score")
     ax.set_title("final scores (line: mean)")
     fig.tight_layout()
@@ -99,12 +111,12 @@ def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(7.0, 4.0))
-    for arm in names:
+    for arm, label in zip(names, ticks):
         length = min(len(t["curve"]) for t in arms[arm])
         curves = np.array([t["curve"][:length] for t in arms[arm]])
         steps = arms[arm][0]["timesteps"][:length]
         bands = np.array([bootstrap_ci(curves[:, k], np.mean) for k in range(length)])
-        ax.plot(steps, curves.mean(axis=0), label=arm)
+        ax.plot(steps, curves.mean(axis=0), label=label.replace("\n", " "))
         ax.fill_between(steps, bands[:, 0], bands[:, 1], alpha=0.2)
     ax.set_xlabel("env steps")
     ax.set_ylabel("evaluation score")
@@ -118,7 +130,7 @@ def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
     for i, arm in enumerate(names):
         best = [t["final"] for t in arms[arm] if t["final"] >= solved]
         ax.scatter(np.full(len(best), i), best, s=18)
-    ax.set_xticks(range(len(names)), [n.replace(" ", "\n", 2) for n in names], fontsize=7)
+    ax.set_xticks(range(len(names)), ticks, fontsize=8)
     ax.set_ylabel("final evaluation score")
     ax.set_title(f"best runs: trials scoring >= {solved:g}")
     fig.tight_layout()

@@ -1,6 +1,6 @@
 out: sweeps/results/hopper_reduced
 algo: td3
-n_timesteps: 60000
+n_timesteps: 30000
 eval_freq: 5000
 eval_episodes: 5
 solved_threshold: 100

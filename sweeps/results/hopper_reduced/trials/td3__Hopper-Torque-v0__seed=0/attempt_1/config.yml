@@ -4,7 +4,7 @@ seed: 0
 conf_file: /work/main/sb3_vic/zoo_configs/td3.yml
 env_kwargs: {}
 hyperparams:
-  n_timesteps: 60000
+  n_timesteps: 30000
   policy: MlpPolicy
   learning_rate: 0.001
   buffer_size: 200000
