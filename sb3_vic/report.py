@@ -89,7 +89,11 @@ def short_labels(names: list[str]) -> list[str]:
     algos = {name.split(" ")[0] for name in names}
     labels = []
     for name in names:
-        algo, env, *kwargs = name.split(" ")
+        algo, *rest = name.split(" ")
+        if not rest:  # not an arm label of sb3_vic.sweep: keep it
+            labels.append(name)
+            continue
+        env, *kwargs = rest
         control = env.removesuffix("-v0").split("-", 1)[-1]
         labels.append("\n".join(([algo] if len(algos) > 1 else []) + [control, *kwargs]))
     return labels
