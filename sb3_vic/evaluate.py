@@ -64,9 +64,8 @@ def evaluate_model(model_path: Path, env_id: str | None, env_kwargs: dict[str, A
     return env_id, episodes
 
 
-def summary(episodes: list[Episode]) -> dict[str, float]:
-    """Mean of each metric over the episodes (NaNs ignored)."""
-    rows = [episode_metrics(e) for e in episodes]
+def summary(rows: list[dict[str, float]]) -> dict[str, float]:
+    """Mean of each metric over the episodes' metrics (NaNs ignored)."""
     return {key: float(np.nanmean([row[key] for row in rows])) for key in rows[0]}
 
 
@@ -107,7 +106,8 @@ def main(argv: list[str] | None = None) -> None:
     out = args.out or args.model.parent / "evaluation"
     out.mkdir(parents=True, exist_ok=True)
 
-    summaries = {name: summary(episodes) for name, (_, episodes) in results.items()}
+    rows = {name: [episode_metrics(e) for e in episodes] for name, (_, episodes) in results.items()}
+    summaries = {name: summary(episode_rows) for name, episode_rows in rows.items()}
     table = Table(title=f"{args.episodes} deterministic episodes, seeds {seeds[0]}-{seeds[-1]} (means)")
     keys = list(next(iter(summaries.values())))
     for column in ["model", "env", *keys]:
@@ -117,7 +117,7 @@ def main(argv: list[str] | None = None) -> None:
     Console(width=250).print(table)
 
     metrics = {name: {"env_id": env_id, "seeds": seeds, "mean": summaries[name],
-                      "episodes": [episode_metrics(e) for e in episodes]}
+                      "episodes": rows[name]}
                for name, (env_id, episodes) in results.items()}
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
     first = {name: episodes[0] for name, (_, episodes) in results.items()}

@@ -107,7 +107,8 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     try:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
-        CircleController(gym.make(args.env, **env_kwargs), hover_height=args.hover)
+        env = gym.make(args.env, **env_kwargs)
+        CircleController(env, hover_height=args.hover)
     except (ConfigError, ValueError, TypeError, gym.error.Error) as error:
         sys.exit(f"sb3_vic.scripted: error: {error}")
     print("| episode seed | return | circle error (m) | mean abs force error (N) | out of contact |")
@@ -115,7 +116,7 @@ def main(argv: list[str] | None = None) -> None:
     for episode in range(args.episodes):
         seed = args.seed + episode
         episode_return, infos = run_episode(args.env, seed, env_kwargs, args.hover)
-        m = circle_metrics(infos, gym.make(args.env, **env_kwargs).unwrapped.target_force)
+        m = circle_metrics(infos, env.unwrapped.target_force)
         print(f"| {seed} | {episode_return:.1f} | {m['circle_error']:.4f} | {m['force_error']:.2f} | "
               f"{m['out_of_contact']:.2f} |")
 
