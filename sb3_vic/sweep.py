@@ -41,7 +41,7 @@ import yaml
 from rich.live import Live
 from rich.table import Table
 
-from sb3_vic.config import ConfigError, entry_for, load_config, packaged_config
+from sb3_vic.config import ConfigError
 
 RESULT = "result.json"
 
@@ -102,14 +102,10 @@ def expand(sweep: dict[str, Any]) -> list[Trial]:
 
 def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
     """The :func:`sb3_vic.train.train` config of a trial: its id's packaged zoo entry, overridden."""
-    from sb3_vic.train import resolve_env_id
+    from sb3_vic.train import run_config
 
-    env_id = resolve_env_id(trial.env_id)
-    path = Path(sweep["conf_file"]) if "conf_file" in sweep else packaged_config(trial.algo)
-    hyperparams = {**entry_for(load_config(path), env_id, path), **trial.hyperparams,
-                   "n_timesteps": sweep["n_timesteps"]}
-    return {"algo": trial.algo, "env_id": env_id, "seed": trial.seed, "conf_file": str(path),
-            "env_kwargs": trial.env_kwargs, "hyperparams": hyperparams}
+    return run_config(trial.algo, trial.env_id, trial.seed, sweep.get("conf_file"),
+                      {**trial.hyperparams, "n_timesteps": sweep["n_timesteps"]}, trial.env_kwargs)
 
 
 def run_trial(trial: Trial, config: dict[str, Any], folder: Path, attempt: int, eval_freq: int,

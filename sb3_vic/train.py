@@ -89,23 +89,31 @@ def resolve_config(args: argparse.Namespace) -> dict[str, Any]:
     """Everything a run needs, from the flags and the config file; raises ConfigError."""
     if args.algo is None or args.env is None:
         raise ConfigError("--algo and --env are required (or --resume RUN_DIR)")
-    if args.algo not in ALGOS:
-        raise ConfigError(f"unknown algorithm {args.algo!r}; choose one of {', '.join(ALGOS)}")
-    if args.backend not in BACKENDS:
-        raise ConfigError(f"unknown backend {args.backend!r}; choose one of {', '.join(BACKENDS)}")
-    algo_class(args.algo, args.backend)  # SBX installed?
-    env_id = resolve_env_id(args.env)
-    path = Path(args.conf_file) if args.conf_file else packaged_config(args.algo)
-    hyperparams = entry_for(load_config(path), env_id, path)
-    hyperparams.update(parse_key_values(args.hyperparams, "--hyperparams"))
+    overrides = parse_key_values(args.hyperparams, "--hyperparams")
     if args.n_timesteps is not None:
-        hyperparams["n_timesteps"] = args.n_timesteps
+        overrides["n_timesteps"] = args.n_timesteps
+    return run_config(args.algo, args.env, args.seed, args.conf_file, overrides,
+                      parse_key_values(args.env_kwargs, "--env-kwargs"), args.backend)
+
+
+def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = None,
+               overrides: dict[str, Any] | None = None, env_kwargs: dict[str, Any] | None = None,
+               backend: str = "sb3") -> dict[str, Any]:
+    """The config :func:`train` runs: the id's entry of ``conf_file`` (default: the packaged
+    zoo config) with ``overrides``; raises ConfigError on an unknown algo, backend or id."""
+    if algo not in ALGOS:
+        raise ConfigError(f"unknown algorithm {algo!r}; choose one of {', '.join(ALGOS)}")
+    if backend not in BACKENDS:
+        raise ConfigError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+    algo_class(algo, backend)  # SBX installed?
+    env_id = resolve_env_id(env)
+    path = Path(conf_file) if conf_file else packaged_config(algo)
+    hyperparams = {**entry_for(load_config(path), env_id, path), **(overrides or {})}
     n_timesteps = hyperparams["n_timesteps"]
     if isinstance(n_timesteps, bool) or not isinstance(n_timesteps, (int, float)) or n_timesteps < 1:
         raise ConfigError(f"n_timesteps must be a positive number, got {n_timesteps!r}")
-    return {"algo": args.algo, "backend": args.backend, "env_id": env_id, "seed": args.seed, "conf_file": str(path),
-            "env_kwargs": parse_key_values(args.env_kwargs, "--env-kwargs"), "hyperparams": hyperparams,
-            "sb3_vic_version": sb3_vic.__version__}
+    return {"algo": algo, "backend": backend, "env_id": env_id, "seed": seed, "conf_file": str(path),
+            "env_kwargs": dict(env_kwargs or {}), "hyperparams": hyperparams, "sb3_vic_version": sb3_vic.__version__}
 
 
 def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:
