@@ -13,6 +13,7 @@ Each measurement is the best of ``--repeats`` interleaved rounds of ``--steps`` 
 from __future__ import annotations
 
 import argparse
+import math
 import time
 from typing import Callable
 
@@ -22,30 +23,38 @@ import pybullet as p
 
 import sb3_vic  # noqa: F401
 from sb3_vic.envs import HopperEnv, KukaCircleEnv
+from sb3_vic.envs.base import COMMAND_KEYS, impedance_law
 
 
 def bare_loop(robot: HopperEnv | KukaCircleEnv, commands: list[dict[str, np.ndarray]]) -> Callable[[], None]:
-    """The limit: the robot's own world, stepped with only the law (and gravity compensation)."""
+    """The limit: the robot's own world stepped with only the law (gravity compensation on the
+    arm), the commands converted to the law's per-joint tuples beforehand, and a reset at the
+    same steps as the env's (every ``max_episode_steps``), so both loops do the same resets."""
     cid, body, joints = robot._client, robot.robot, robot.joint_ids
-    tau_max, decimation, v_max = robot.tau_max, robot.decimation, robot.max_joint_velocity
-    compensate = isinstance(robot, KukaCircleEnv)
+    decimation, episode = robot.decimation, robot.max_episode_steps
+    v_max = math.inf if robot.max_joint_velocity is None else robot.max_joint_velocity
     zeros = [0.0] * len(joints)
+    tau_max = robot.tau_max.tolist()
+    held = [list(zip(*(c[key].tolist() for key in COMMAND_KEYS), tau_max)) for c in commands]
+
+    if isinstance(robot, KukaCircleEnv):
+        def feedforward(q: list[float]) -> list[float]:
+            return p.calculateInverseDynamics(body, q, zeros, zeros, physicsClientId=cid)
+    else:
+        def feedforward(q: list[float]) -> list[float]:
+            return zeros
 
     def run() -> None:
-        for c in commands:
+        robot.reset(seed=0)
+        for step, command in enumerate(held, start=1):
             for _ in range(decimation):
                 states = p.getJointStates(body, joints, physicsClientId=cid)
-                q = np.array([s[0] for s in states])
-                dq = np.array([s[1] for s in states])
-                tau = c["kp"] * (c["q_des"] - q) - c["kd"] * dq + c["tau_ff"]
-                if compensate:
-                    tau += p.calculateInverseDynamics(body, q.tolist(), zeros, zeros, physicsClientId=cid)
-                limit = tau_max
-                if v_max is not None:  # the motors' torque-speed envelope, part of the hopper's law
-                    limit = np.where(tau * dq > 0.0, tau_max * np.maximum(1.0 - np.abs(dq) / v_max, 0.0), tau_max)
-                tau = np.minimum(np.maximum(tau, -limit), limit)
+                q = [s[0] for s in states]
+                tau = impedance_law(command, q, [s[1] for s in states], feedforward(q), v_max)
                 p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau, physicsClientId=cid)
                 p.stepSimulation(physicsClientId=cid)
+            if step % episode == 0:
+                robot.reset()
     return run
 
 

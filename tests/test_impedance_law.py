@@ -22,9 +22,9 @@ class RecordingHopper(HopperEnv):
         super()._before_env_step()
         self.log = []
 
-    def _after_physics_step(self, substep):
-        super()._after_physics_step(substep)
-        self.log.append(self._tau.copy())
+    def _after_physics_step(self, tau):
+        super()._after_physics_step(tau)
+        self.log.append(np.array(tau))
 
 
 def test_applied_torque_equals_the_formula():
@@ -67,8 +67,8 @@ def test_law_runs_at_every_physics_step_within_one_held_command():
     states = []
     original = env._after_physics_step
 
-    def record_state(substep):
-        original(substep)
+    def record_state(tau):
+        original(tau)
         states.append(env.joint_state())
 
     env._after_physics_step = record_state

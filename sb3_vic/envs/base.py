@@ -15,6 +15,7 @@ The wrappers in :mod:`sb3_vic.wrappers` map a policy's ``[-1, 1]`` action onto t
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any, ClassVar
 
@@ -103,9 +104,11 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         for link in range(-1, p.getNumJoints(self.robot, physicsClientId=self._client)):
             p.changeDynamics(self.robot, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
                              physicsClientId=self._client)
+        self._speed_limit = math.inf if self.max_joint_velocity is None else self.max_joint_velocity
+        self._tau_max_list = self.tau_max.tolist()
+        self._no_feedforward = [0.0] * n
         self._step_count = 0
-        self._command = self._zero_command()
-        self._tau = np.zeros(n)
+        self._hold_zero_command()
 
     # --- subclass interface -------------------------------------------------------------
     def _build_world(self) -> tuple[int, list[int]]:
@@ -123,91 +126,87 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         """The reward of the env step just taken, term by term; the reward is their sum."""
         raise NotImplementedError
 
-    def _feedforward_torque(self, q: np.ndarray) -> Sequence[float] | None:
-        """The robot's own feedforward torque (Nm, one per joint), added under every parametrisation."""
-        return None
+    def _feedforward_torque(self, q: list[float]) -> Sequence[float]:
+        """The robot's own feedforward torque at joint positions ``q`` (rad): Nm, one per joint,
+        added under every parametrisation (none by default)."""
+        return self._no_feedforward
 
     def _read_state(self) -> None:
         """Read the world once after an env step's physics (and after reset), for observation,
-        reward and info; subclasses extend it with what they need."""
-        self._q, self._dq = self.joint_state()
+        reward and info; subclasses extend it with what they need. ``_q`` and ``_dq`` are lists."""
+        self._q, self._dq = self._joint_lists()
 
     def _before_env_step(self) -> None:
         """Called once per env step, before the physics steps (e.g. to move the ground)."""
 
-    def _after_physics_step(self, substep: int) -> None:
-        """Called after each physics step (e.g. to record contact forces)."""
+    def _after_physics_step(self, tau: list[float]) -> None:
+        """Called after each physics step with the torque it applied (Nm; e.g. to record contact forces)."""
 
     def _step_info(self) -> dict[str, Any]:
         """Robot-specific entries of the step's ``info``."""
         return {}
 
     # --- the impedance law --------------------------------------------------------------
+    def _joint_lists(self) -> tuple[list[float], list[float]]:
+        states = p.getJointStates(self.robot, self.joint_ids, physicsClientId=self._client)
+        return [s[0] for s in states], [s[1] for s in states]
+
     def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
         """Actuated joint positions (rad) and velocities (rad/s), each shape ``(n_joints,)``."""
-        states = p.getJointStates(self.robot, self.joint_ids, physicsClientId=self._client)
-        both = np.array([value for state in states for value in state[:2]])  # one array: q0, dq0, q1, dq1, ...
-        return both[0::2], both[1::2]
+        q, dq = self._joint_lists()
+        return np.array(q), np.array(dq)
 
-    def impedance_torque(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
-        """The law for the command in force, clipped to the torque-speed envelope; Nm, shape ``(n_joints,)``."""
-        c = self._command
-        tau = c["kp"] * (c["q_des"] - q) - c["kd"] * dq + c["tau_ff"]
-        tau_comp = self._feedforward_torque(q)
-        if tau_comp is not None:
-            tau += tau_comp
-        limit = self.tau_max
-        if self.max_joint_velocity is not None:
-            envelope = self.tau_max * np.maximum(1.0 - np.abs(dq) / self.max_joint_velocity, 0.0)
-            limit = np.where(tau * dq > 0.0, envelope, self.tau_max)
-        return np.minimum(np.maximum(tau, -limit), limit)  # np.clip is several times slower on tiny arrays
-
-    def _zero_command(self) -> dict[str, np.ndarray]:
-        return dict(zip(COMMAND_KEYS, np.zeros((len(COMMAND_KEYS), self.n_joints))))
-
-    def _validated_command(self, action: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        if not isinstance(action, dict) or set(action) != set(COMMAND_KEYS):
+    def _hold_command(self, action: dict[str, np.ndarray]) -> None:
+        """Validate ``action`` and hold it: ``_command`` for info, ``_held`` for :func:`impedance_law`."""
+        if not (isinstance(action, dict) and len(action) == len(COMMAND_KEYS) and all(map(action.__contains__,
+                                                                                          COMMAND_KEYS))):
             got = sorted(action) if isinstance(action, dict) else type(action).__name__
             raise ValueError(f"the command must be a dict with keys {list(COMMAND_KEYS)}, got {got}")
         try:
-            stacked = np.array([action[key] for key in COMMAND_KEYS], dtype=np.float64)
+            stacked = np.array([action["q_des"], action["kp"], action["kd"], action["tau_ff"]], dtype=np.float64)
         except (TypeError, ValueError):
             stacked = None
         if stacked is None or stacked.shape != (len(COMMAND_KEYS), self.n_joints):
             shapes = {key: np.shape(action[key]) for key in COMMAND_KEYS}
             raise ValueError(f"each command entry must have shape ({self.n_joints},), got {shapes}")
-        if not np.isfinite(stacked).all():
+        if not all_finite(stacked):
             bad = [key for key, row in zip(COMMAND_KEYS, stacked) if not np.isfinite(row).all()]
             raise ValueError(f"command entries must be finite, got {({key: action[key] for key in bad})}")
-        if (stacked[1:3] < 0).any():
+        rows = stacked.tolist()  # plain floats: NumPy's per-call cost dominates for 2-7 joints
+        if min(rows[1]) < 0 or min(rows[2]) < 0:
             raise ValueError(f"gains must be >= 0, got kp={stacked[1]}, kd={stacked[2]}")
-        return dict(zip(COMMAND_KEYS, stacked))  # rows of a fresh array: safe to hand out in info
+        self._command = dict(zip(COMMAND_KEYS, stacked))  # rows of a fresh array: safe to hand out in info
+        self._held = list(zip(*rows, self._tau_max_list))
+
+    def _hold_zero_command(self) -> None:
+        self._hold_command(dict(zip(COMMAND_KEYS, np.zeros((len(COMMAND_KEYS), self.n_joints)))))
+        self._tau = [0.0] * self.n_joints
 
     # --- gymnasium API ------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         self._step_count = 0
-        self._command = self._zero_command()
-        self._tau = np.zeros(self.n_joints)
+        self._hold_zero_command()
         self._reset_world()
         self._read_state()
         return self._observe(), self._info()
 
     def step(self, action: dict[str, np.ndarray]):
-        self._command = self._validated_command(action)
+        self._hold_command(action)
         self._before_env_step()
-        cid = self._client
-        for substep in range(self.decimation):
-            q, dq = self.joint_state()
-            self._tau = self.impedance_torque(q, dq)
-            p.setJointMotorControlArray(self.robot, self.joint_ids, p.TORQUE_CONTROL, forces=self._tau,
-                                        physicsClientId=cid)
+        cid, body, joints, held, v_max = self._client, self.robot, self.joint_ids, self._held, self._speed_limit
+        for _ in range(self.decimation):
+            q, dq = self._joint_lists()
+            tau = impedance_law(held, q, dq, self._feedforward_torque(q), v_max)
+            p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau, physicsClientId=cid)
             p.stepSimulation(physicsClientId=cid)
-            self._after_physics_step(substep)
+            self._after_physics_step(tau)
+        self._tau = tau
         self._step_count += 1
         self._read_state()
         obs = self._observe()
-        diverged = not (np.all(np.isfinite(obs)) and np.all(np.abs(self._dq) < self.divergence_velocity))
+        v = self.divergence_velocity
+        diverged = not (all_finite(obs) and all(abs(x) < v for x in self._dq))
         if diverged:
             terms = {name: 0.0 for name in self._reward_terms()}
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
@@ -221,7 +220,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
 
     def _info(self) -> dict[str, Any]:
         c = self._command
-        return {"q_des": c["q_des"], "kp": c["kp"], "kd": c["kd"], "q": self._q, "tau": self._tau,
+        return {"q_des": c["q_des"], "kp": c["kp"], "kd": c["kd"], "q": np.array(self._q), "tau": np.array(self._tau),
                 **self._step_info()}
 
     def render(self) -> np.ndarray | None:
@@ -240,6 +239,39 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         if getattr(self, "_client", None) is not None and p.isConnected(self._client):
             p.disconnect(self._client)
         self._client = None
+
+
+def impedance_law(
+    held: Sequence[tuple[float, float, float, float, float]],
+    q: Sequence[float],
+    dq: Sequence[float],
+    tau_comp: Sequence[float],
+    max_joint_velocity: float,
+) -> list[float]:
+    """The module docstring's law: one torque per joint, Nm.
+
+    Args:
+        held: the command per joint, ``(q_des, kp, kd, tau_ff, tau_max)`` (rad, Nm/rad, Nm s/rad, Nm, Nm).
+        q, dq: joint positions (rad) and velocities (rad/s).
+        tau_comp: the robot's own feedforward torque, Nm.
+        max_joint_velocity: the motors' no-load speed, rad/s; ``math.inf`` for no envelope.
+
+    Plain floats, not NumPy: for 2-7 joints NumPy's per-call overhead makes the same law 3-8x
+    slower (5.5 us against 0.6-1.9 us per evaluation on the 2-core CI machine), and it runs at
+    every physics step.
+    """
+    tau = []
+    for (q_des, kp, kd, tau_ff, tau_max), qi, dqi, ci in zip(held, q, dq, tau_comp):
+        t = kp * (q_des - qi) - kd * dqi + tau_ff + ci
+        limit = tau_max * max(1.0 - abs(dqi) / max_joint_velocity, 0.0) if t * dqi > 0.0 else tau_max
+        tau.append(min(max(t, -limit), limit))
+    return tau
+
+
+def all_finite(array: np.ndarray) -> bool:
+    """Whether every entry of ``array`` is finite: ``np.isfinite(array).all()``, 3x faster on
+    tiny arrays (a float sum is finite unless an entry is not or, rarely, the sum overflows)."""
+    return math.isfinite(sum(array.ravel().tolist())) or bool(np.isfinite(array).all())
 
 
 def ordered_pair(name: str, value: Any, minimum: float) -> tuple[float, float]:

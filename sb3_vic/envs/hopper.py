@@ -126,8 +126,8 @@ class HopperEnv(ImpedanceEnv):
                          contactDamping=FOOT_DAMPING, physicsClientId=cid)
         self.ground_height = 0.0
         self._peak_force = 0.0
-        self._tau_sum = np.zeros(2)
-        self._tau_mean_prev = np.zeros(2)
+        self._tau_sum = [0.0, 0.0]
+        self._tau_mean_prev = [0.0, 0.0]
         self._next_ground_change = np.inf
         return robot, joint_ids
 
@@ -152,7 +152,7 @@ class HopperEnv(ImpedanceEnv):
         for joint, value in ((self._slider, base_z), (self.joint_ids[0], hip), (self.joint_ids[1], knee)):
             p.resetJointState(self.robot, joint, value, 0.0, physicsClientId=cid)
         self._peak_force = 0.0
-        self._tau_mean_prev = np.zeros(2)
+        self._tau_mean_prev = [0.0, 0.0]
 
     # --- per step -----------------------------------------------------------------------
     def foot_clearance(self) -> float:
@@ -162,7 +162,7 @@ class HopperEnv(ImpedanceEnv):
 
     def _before_env_step(self) -> None:
         self._peak_force = 0.0
-        self._tau_sum = np.zeros(2)
+        self._tau_sum = [0.0, 0.0]
         if self._step_count * self.dt >= self._next_ground_change:
             candidate = self.np_random.uniform(*self.ground_range)
             clearance = self.foot_clearance() + self.ground_height - candidate
@@ -171,15 +171,17 @@ class HopperEnv(ImpedanceEnv):
                 self._next_ground_change = self._draw_ground_change_time()
 
     def _contacts(self) -> tuple:
-        return p.getContactPoints(self.robot, self._ground, physicsClientId=self._client)
+        # positional arguments (-2, -2: all links of both bodies): a third faster than keywords
+        return p.getContactPoints(self.robot, self._ground, -2, -2, self._client)
 
-    def _after_physics_step(self, substep: int) -> None:
-        contacts = p.getContactPoints(self.robot, self._ground, physicsClientId=self._client)
+    def _after_physics_step(self, tau: list[float]) -> None:
+        contacts = self._contacts()
         if contacts:
             force = sum(c[9] for c in contacts)
             if force > self._peak_force:
                 self._peak_force = force
-        self._tau_sum += self._tau
+        hip, knee = self._tau_sum
+        self._tau_sum = [hip + tau[0], knee + tau[1]]
 
     def base_state(self) -> tuple[float, float]:
         """Base height (m, world frame) and vertical velocity (m/s)."""
@@ -198,15 +200,15 @@ class HopperEnv(ImpedanceEnv):
     def _reward_terms(self) -> dict[str, float]:
         w = self.weights
         h = self._base[0] - self.ground_height
-        tau_mean = self._tau_sum / self.decimation
-        terms = {
+        tau_mean = [t / self.decimation for t in self._tau_sum]
+        change = sum((now - before) ** 2 for now, before in zip(tau_mean, self._tau_mean_prev))
+        self._tau_mean_prev = tau_mean
+        return {
             "height": w["height"] * h,
             "flight_bonus": w["flight"] * max(0.0, h - STRETCHED_HEIGHT),
             "impact": -w["impact"] * max(0.0, self._peak_force / BODY_WEIGHT - self.impact_threshold),
-            "smoothness": -w["smoothness"] * float(np.sum((tau_mean - self._tau_mean_prev) ** 2)),
+            "smoothness": -w["smoothness"] * change,
         }
-        self._tau_mean_prev = tau_mean
-        return {k: float(v) for k, v in terms.items()}
 
     def _step_info(self) -> dict[str, Any]:
         return {"ground_height": self.ground_height, "base_height": self._base[0] - self.ground_height,

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -164,48 +166,49 @@ class KukaCircleEnv(ImpedanceEnv):
                 break
 
     # --- kinematics and contact ---------------------------------------------------------
-    def tool_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Tool tip position (m, world frame), tool axis (unit vector) and the last link's velocity (m/s)."""
+    def _tool_lists(self) -> tuple[list[float], tuple[float, ...], tuple[float, ...]]:
+        """Tool tip position (m, world frame), tool axis (unit vector) and the last link's
+        velocity (m/s), each of 3 plain floats (cheaper than NumPy per env step)."""
         state = p.getLinkState(self.robot, self._tool, computeLinkVelocity=True, computeForwardKinematics=True,
                                physicsClientId=self._client)
-        axis = np.array(p.getMatrixFromQuaternion(state[5]))[2::3]  # the rotation matrix's third column
-        return np.array(state[4]) + TOOL_OFFSET * axis, axis, np.array(state[6])
+        axis = p.getMatrixFromQuaternion(state[5])[2::3]  # the rotation matrix's third column
+        return [x + TOOL_OFFSET * a for x, a in zip(state[4], axis)], axis, state[6]
 
     def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Tool tip position (m, world frame, shape ``(3,)``) and tool axis (unit vector)."""
-        return self.tool_state()[:2]
+        tip, axis, _ = self._tool_lists()
+        return np.array(tip), np.array(axis)
 
-    def closest_circle_point(self, position: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The circle's point closest to ``position`` (m) and the desired velocity there (m/s)."""
+    def closest_circle_point(self, position: Sequence[float]) -> tuple[list[float], list[float]]:
+        """The circle's point closest to ``position`` (m) and the desired velocity there (m/s), 3 floats each."""
         cx, cy, radius = self.circle
-        offset = np.array([position[0] - cx, position[1] - cy])
-        norm = np.linalg.norm(offset)
-        direction = offset / norm if norm > 1e-9 else np.array([1.0, 0.0])
-        point = np.array([cx + radius * direction[0], cy + radius * direction[1], self.table_height])
-        tangent = np.array([-direction[1], direction[0], 0.0])
-        return point, self.angular_velocity * radius * tangent
+        dx, dy = position[0] - cx, position[1] - cy
+        norm = math.hypot(dx, dy)
+        ux, uy = (dx / norm, dy / norm) if norm > 1e-9 else (1.0, 0.0)
+        speed = self.angular_velocity * radius
+        return [cx + radius * ux, cy + radius * uy, self.table_height], [-uy * speed, ux * speed, 0.0]
 
     def _measure_contacts(self) -> None:
         self._force, self._other_contact = 0.0, False
-        for contact in p.getContactPoints(self.robot, self._table, physicsClientId=self._client):
+        # positional arguments (-2, -2: all links of both bodies): a third faster than keywords
+        for contact in p.getContactPoints(self.robot, self._table, -2, -2, self._client):
             if contact[3] == self._tool:
                 self._force += contact[9]
             else:
                 self._other_contact = True
 
-    def _feedforward_torque(self, q: np.ndarray) -> list[float]:
-        return p.calculateInverseDynamics(self.robot, q.tolist(), self._zeros, self._zeros,
-                                          physicsClientId=self._client)
+    def _feedforward_torque(self, q: list[float]) -> list[float]:
+        return p.calculateInverseDynamics(self.robot, q, self._zeros, self._zeros, physicsClientId=self._client)
 
     def _read_state(self) -> None:
         super()._read_state()
         self._measure_contacts()
-        self._tip, self._axis, self._tip_velocity = self.tool_state()
+        self._tip, self._axis, self._tip_velocity = self._tool_lists()
         self._circle_point, self._circle_velocity = self.closest_circle_point(self._tip)
 
     # --- observation and reward ---------------------------------------------------------
     def _observe(self) -> np.ndarray:
-        return np.concatenate([self._q, self._dq, [self._force]]).astype(np.float32)
+        return np.array([*self._q, *self._dq, self._force], dtype=np.float32)
 
     def _reward_terms(self) -> dict[str, float]:
         w = self.weights
@@ -213,9 +216,9 @@ class KukaCircleEnv(ImpedanceEnv):
         in_contact = self._force > 0.0
         force_error = min(abs(self._force - self.target_force) / self.target_force, 2.0)
         return {
-            "distance": -w["distance"] * float(np.linalg.norm(tip - point)),
-            "velocity": -w["velocity"] * float(np.linalg.norm(self._tip_velocity - v_des)),
-            "orientation": -w["orientation"] * float(1.0 + axis[2]),  # 1 - cos(angle to straight down)
+            "distance": -w["distance"] * math.dist(tip, point),
+            "velocity": -w["velocity"] * math.dist(self._tip_velocity, v_des),
+            "orientation": -w["orientation"] * (1.0 + axis[2]),  # 1 - cos(angle to straight down)
             "contact": w["contact"] * float(in_contact),
             "force": -w["force"] * force_error,
             "link_contact": -w["link_contact"] * float(self._other_contact),
@@ -225,5 +228,5 @@ class KukaCircleEnv(ImpedanceEnv):
         tip, point = self._tip, self._circle_point
         return {"table_height": self.table_height, "table_friction": self.table_friction,
                 "table_stiffness": self.table_stiffness, "ee_force": self._force,
-                "ee_position": tip, "circle_error": float(np.linalg.norm(tip - point)),
+                "ee_position": np.array(tip), "circle_error": math.dist(tip, point),
                 "in_contact": self._force > 0.0, "link_contact": self._other_contact}

@@ -14,7 +14,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv
+from sb3_vic.envs.base import ImpedanceEnv, all_finite
 
 #: Kd / sqrt(Kp) of the ODRI hopper's default gains (kp 5 Nm/rad, kd 0.1 Nm s/rad)
 DEFAULT_DAMPING = 0.1 / np.sqrt(5.0)
@@ -33,6 +33,8 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
             raise TypeError(f"{type(self).__name__} wraps an sb3_vic ImpedanceEnv, got {type(env.unwrapped).__name__}")
         gym.ActionWrapper.__init__(self, env)
         self.robot: ImpedanceEnv = env.unwrapped
+        self._q_span = self.robot.q_high - self.robot.q_low
+        self._zeros = np.zeros(self.robot.n_joints)  # the env copies the command: safe to share
         self.action_space = spaces.Box(-1.0, 1.0, (action_dim,), dtype=np.float32)
 
     def action(self, action: np.ndarray) -> dict[str, np.ndarray]:
@@ -40,9 +42,9 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         if a.shape != self.action_space.shape:
             raise ValueError(f"{type(self).__name__} expects an action of shape {self.action_space.shape}, "
                              f"got shape {a.shape}")
-        if not np.all(np.isfinite(a)):
+        if not all_finite(a):
             raise ValueError(f"{type(self).__name__} got a non-finite action {a}; actions must be finite in [-1, 1]")
-        return self.command(np.clip(a, -1.0, 1.0))
+        return self.command(a.clip(-1.0, 1.0))  # the method: np.clip's dispatch costs 3x more on tiny arrays
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         """The command for a finite action ``a`` in ``[-1, 1]``, shape ``(action_dim,)``."""
@@ -50,8 +52,7 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
 
     def joint_targets(self, a: np.ndarray) -> np.ndarray:
         """Desired joint positions (rad) spanning the joint ranges for ``a`` in ``[-1, 1]^n``."""
-        robot = self.robot
-        return robot.q_low + 0.5 * (a + 1.0) * (robot.q_high - robot.q_low)
+        return self.robot.q_low + 0.5 * (a + 1.0) * self._q_span
 
     def target_action(self, q_des: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`joint_targets`, clipped to ``[-1, 1]``."""
@@ -76,7 +77,7 @@ class TorqueControl(ImpedanceAction):
         super().__init__(env, env.unwrapped.n_joints)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        zeros = np.zeros(self.robot.n_joints)
+        zeros = self._zeros
         return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": a * self.robot.tau_max}
 
 
@@ -104,7 +105,7 @@ class FixedGainPD(ImpedanceAction):
         self.kd = DEFAULT_DAMPING * np.sqrt(self.kp) if kd is None else _per_joint("kd", kd, n, positive=False)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        return {"q_des": self.joint_targets(a), "kp": self.kp, "kd": self.kd, "tau_ff": np.zeros(self.robot.n_joints)}
+        return {"q_des": self.joint_targets(a), "kp": self.kp, "kd": self.kd, "tau_ff": self._zeros}
 
 
 class VariableGainPD(ImpedanceAction):
@@ -150,19 +151,20 @@ class VariableGainPD(ImpedanceAction):
         if scale not in ("log", "linear"):
             raise ValueError(f"scale must be 'log' or 'linear', got {scale!r}")
         self.scale = scale
+        self._kp_ratio = self.kp_high / self.kp_low
 
     def stiffness(self, a: np.ndarray) -> np.ndarray:
         """Stiffness (Nm/rad) for gain actions ``a`` in ``[-1, 1]^n``."""
         u = 0.5 * (a + 1.0)
         if self.scale == "log":
-            return self.kp_low * (self.kp_high / self.kp_low) ** u
+            return self.kp_low * self._kp_ratio ** u
         return self.kp_low + u * (self.kp_high - self.kp_low)
 
     def stiffness_action(self, kp: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
         kp = np.clip(kp, self.kp_low, self.kp_high)
         if self.scale == "log":
-            u = np.log(kp / self.kp_low) / np.log(self.kp_high / self.kp_low)
+            u = np.log(kp / self.kp_low) / np.log(self._kp_ratio)
         else:
             u = (kp - self.kp_low) / (self.kp_high - self.kp_low)
         return 2.0 * u - 1.0
@@ -170,7 +172,7 @@ class VariableGainPD(ImpedanceAction):
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         n = self.robot.n_joints
         kp = self.stiffness(a[n:])
-        return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": np.zeros(n)}
+        return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": self._zeros}
 
 
 def _per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
