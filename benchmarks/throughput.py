@@ -1,7 +1,8 @@
 """Env throughput, measured side by side in one run: ``python benchmarks/throughput.py``.
 
 (a) each env and parametrisation against a bare PyBullet loop that steps the same URDF with
-    the same law, command sequence and decimation (the limit);
+    the same law, command sequence and decimation (the limit), and against that loop plus the
+    env's per-physics-step sensing (the hopper's contact query, which its reward needs);
 (b) the wrapped env (``gym.make``: parametrisation, checker, order enforcing) against the
     unwrapped env fed the same commands;
 (c) peers, as simulated seconds per wall second: pybullet_envs_gymnasium's HopperBulletEnv-v0
@@ -26,16 +27,20 @@ from sb3_vic.envs import HopperEnv, KukaCircleEnv
 from sb3_vic.envs.base import COMMAND_KEYS, impedance_law
 
 
-def bare_loop(robot: HopperEnv | KukaCircleEnv, commands: list[dict[str, np.ndarray]]) -> Callable[[], None]:
+def bare_loop(robot: HopperEnv | KukaCircleEnv, commands: list[dict[str, np.ndarray]],
+              sensing: bool = False) -> Callable[[], None]:
     """The limit: the robot's own world stepped with only the law (gravity compensation on the
     arm), the commands converted to the law's per-joint tuples beforehand, and a reset at the
-    same steps as the env's (every ``max_episode_steps``), so both loops do the same resets."""
+    same steps as the env's (every ``max_episode_steps``), so both loops do the same resets.
+
+    With ``sensing``, it also runs the env's per-physics-step hook (the hopper's contact query
+    for its peak-force penalty; nothing on the arm)."""
     cid, body, joints = robot._client, robot.robot, robot.joint_ids
     decimation, episode = robot.decimation, robot.max_episode_steps
     v_max = math.inf if robot.max_joint_velocity is None else robot.max_joint_velocity
     zeros = [0.0] * len(joints)
     tau_max = robot.tau_max.tolist()
-    held = [list(zip(*(c[key].tolist() for key in COMMAND_KEYS), tau_max)) for c in commands]
+    held = [list(zip(*(np.asarray(c[key], dtype=float).tolist() for key in COMMAND_KEYS), tau_max)) for c in commands]
 
     if isinstance(robot, KukaCircleEnv):
         def feedforward(q: list[float]) -> list[float]:
@@ -53,6 +58,8 @@ def bare_loop(robot: HopperEnv | KukaCircleEnv, commands: list[dict[str, np.ndar
                 tau = impedance_law(command, q, [s[1] for s in states], feedforward(q), v_max)
                 p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau, physicsClientId=cid)
                 p.stepSimulation(physicsClientId=cid)
+                if sensing:
+                    robot._after_physics_step(tau)
             if step % episode == 0:
                 robot.reset()
     return run
@@ -94,12 +101,11 @@ def main() -> None:
             parametrisation = wrapped.env.env  # inside gym.make's OrderEnforcing and PassiveEnvChecker
             commands = [parametrisation.action(a) for a in actions]
             unwrapped = gym.make(env_id).unwrapped
-            bare_robot = gym.make(env_id).unwrapped
-            bare_robot.reset(seed=0)
             loops[f"{env_id} wrapped"] = env_loop(wrapped, actions)
             loops[f"{env_id} unwrapped"] = env_loop(unwrapped, commands)
-            loops[f"{env_id} bare"] = bare_loop(bare_robot, commands)
-            info[env_id] = wrapped.unwrapped.dt
+            loops[f"{env_id} bare"] = bare_loop(gym.make(env_id).unwrapped, commands)
+            loops[f"{env_id} sensing"] = bare_loop(gym.make(env_id).unwrapped, commands, sensing=True)
+            info[env_id] = unwrapped
     peers = {}
     try:
         import pybullet_envs_gymnasium  # noqa: F401
@@ -121,21 +127,20 @@ def main() -> None:
 
     rate = best_rate(loops, args.steps, args.repeats)
     print(f"\n(a, b) env steps/s, best of {args.repeats} rounds of {args.steps} random-action steps\n")
-    print("| env id | bare loop | unwrapped | wrapped | wrapped / bare (goal >= 0.85) "
-          "| wrapper overhead (goal <= 5%) |")
-    print("|---|---|---|---|---|---|")
+    print("| env id | bare loop | bare + sensing | unwrapped | wrapped | wrapped / bare (goal >= 0.85) "
+          "| wrapped / (bare + sensing) | wrapper overhead (goal <= 5%) |")
+    print("|---|---|---|---|---|---|---|---|")
     for env_id in info:
-        bare, raw, wrapped = (rate[f"{env_id} {kind}"] for kind in ("bare", "unwrapped", "wrapped"))
-        print(f"| {env_id} | {bare:.0f} | {raw:.0f} | {wrapped:.0f} | {wrapped / bare:.2f} | "
-              f"{100 * (1 - wrapped / raw):.1f}% |")
+        bare, sensing, raw, wrapped = (rate[f"{env_id} {kind}"] for kind in ("bare", "sensing", "unwrapped", "wrapped"))
+        print(f"| {env_id} | {bare:.0f} | {sensing:.0f} | {raw:.0f} | {wrapped:.0f} | {wrapped / bare:.2f} | "
+              f"{wrapped / sensing:.2f} | {100 * (1 - wrapped / raw):.1f}% |")
     print("\n(c) simulated seconds per wall second (random actions)\n")
     print("| env | physics rate (Hz) | env step (s) | env steps/s | simulated s / wall s |")
     print("|---|---|---|---|---|")
     for env_id in ("sb3_vic/Hopper-VariableGain-v0", "sb3_vic/KukaCircle-VariableGain-v0"):
-        dt = info[env_id]
-        physics = 1000.0 if "Hopper" in env_id else 500.0
+        robot = info[env_id]
         wrapped = rate[f"{env_id} wrapped"]
-        print(f"| {env_id} | {physics:.0f} | {dt:.4f} | {wrapped:.0f} | {wrapped * dt:.1f} |")
+        print(f"| {env_id} | {1 / robot.physics_dt:.0f} | {robot.dt:.4f} | {wrapped:.0f} | {wrapped * robot.dt:.1f} |")
     for name, (_, dt, physics) in peers.items():
         print(f"| {name} | {physics:.0f} | {dt:.4f} | {rate[name]:.0f} | {rate[name] * dt:.1f} |")
 

@@ -165,8 +165,8 @@ class HopperEnv(ImpedanceEnv):
         self._tau_sum = [0.0, 0.0]
         if self._step_count * self.dt >= self._next_ground_change:
             candidate = self.np_random.uniform(*self.ground_range)
-            clearance = self.foot_clearance() + self.ground_height - candidate
-            if clearance > 0.005 and not self._contacts():
+            # _in_contact was read in this very state (after the last physics step or the reset)
+            if not self._in_contact and self.foot_clearance() + self.ground_height - candidate > 0.005:
                 self._set_ground(candidate)
                 self._next_ground_change = self._draw_ground_change_time()
 

@@ -4,10 +4,16 @@ Every wrapper exposes ``Box(-1, 1, (d,), float32)`` and turns the policy's actio
 joint-impedance command ``{q_des, kp, kd, tau_ff}`` of an :class:`~sb3_vic.envs.ImpedanceEnv`,
 which evaluates the law at every physics step. Desired positions span the joint ranges:
 ``-1`` is the lower limit, ``+1`` the upper one.
+
+The maps run once per env step on 2-14 numbers, so they use plain floats: between PyBullet
+calls, NumPy's per-call cost made the same map cost 20 us per step instead of 4 us (measured in
+the env loop on the 2-core CI machine; BENCHMARKS.md).
 """
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
 from typing import ClassVar
 
 import gymnasium as gym
@@ -33,26 +39,27 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
             raise TypeError(f"{type(self).__name__} wraps an sb3_vic ImpedanceEnv, got {type(env.unwrapped).__name__}")
         gym.ActionWrapper.__init__(self, env)
         self.robot: ImpedanceEnv = env.unwrapped
-        self._q_span = self.robot.q_high - self.robot.q_low
-        self._zeros = np.zeros(self.robot.n_joints)  # the env copies the command: safe to share
+        self._targets = list(zip(self.robot.q_low.tolist(), (self.robot.q_high - self.robot.q_low).tolist()))
+        self._zeros = [0.0] * self.robot.n_joints  # the env copies the command: safe to share
         self.action_space = spaces.Box(-1.0, 1.0, (action_dim,), dtype=np.float32)
 
-    def action(self, action: np.ndarray) -> dict[str, np.ndarray]:
+    def action(self, action: np.ndarray) -> dict[str, Sequence[float]]:
         a = np.asarray(action, dtype=np.float64)
         if a.shape != self.action_space.shape:
             raise ValueError(f"{type(self).__name__} expects an action of shape {self.action_space.shape}, "
                              f"got shape {a.shape}")
         if not all_finite(a):
             raise ValueError(f"{type(self).__name__} got a non-finite action {a}; actions must be finite in [-1, 1]")
-        return self.command(a.clip(-1.0, 1.0))  # the method: np.clip's dispatch costs 3x more on tiny arrays
+        return self.command([min(max(v, -1.0), 1.0) for v in a.tolist()])
 
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        """The command for a finite action ``a`` in ``[-1, 1]``, shape ``(action_dim,)``."""
+    def command(self, a: list[float]) -> dict[str, Sequence[float]]:
+        """The command for a finite action ``a`` in ``[-1, 1]`` (``action_dim`` floats): each
+        entry ``n_joints`` floats, a list or an array."""
         raise NotImplementedError
 
-    def joint_targets(self, a: np.ndarray) -> np.ndarray:
+    def joint_targets(self, a: Sequence[float]) -> list[float]:
         """Desired joint positions (rad) spanning the joint ranges for ``a`` in ``[-1, 1]^n``."""
-        return self.robot.q_low + 0.5 * (a + 1.0) * self._q_span
+        return [low + 0.5 * (v + 1.0) * span for (low, span), v in zip(self._targets, a)]
 
     def target_action(self, q_des: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`joint_targets`, clipped to ``[-1, 1]``."""
@@ -75,10 +82,11 @@ class TorqueControl(ImpedanceAction):
     def __init__(self, env: gym.Env) -> None:
         gym.utils.RecordConstructorArgs.__init__(self)
         super().__init__(env, env.unwrapped.n_joints)
+        self._tau_max = self.robot.tau_max.tolist()
 
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+    def command(self, a: list[float]) -> dict[str, Sequence[float]]:
         zeros = self._zeros
-        return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": a * self.robot.tau_max}
+        return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": [v * t for v, t in zip(a, self._tau_max)]}
 
 
 class FixedGainPD(ImpedanceAction):
@@ -104,7 +112,7 @@ class FixedGainPD(ImpedanceAction):
         self.kp = _per_joint("kp", kp, n, positive=True)
         self.kd = DEFAULT_DAMPING * np.sqrt(self.kp) if kd is None else _per_joint("kd", kd, n, positive=False)
 
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+    def command(self, a: list[float]) -> dict[str, Sequence[float]]:
         return {"q_des": self.joint_targets(a), "kp": self.kp, "kd": self.kd, "tau_ff": self._zeros}
 
 
@@ -151,28 +159,31 @@ class VariableGainPD(ImpedanceAction):
         if scale not in ("log", "linear"):
             raise ValueError(f"scale must be 'log' or 'linear', got {scale!r}")
         self.scale = scale
-        self._kp_ratio = self.kp_high / self.kp_low
+        # per joint: low and high / low (log) or high - low (linear)
+        spread = self.kp_high / self.kp_low if scale == "log" else self.kp_high - self.kp_low
+        self._gains = list(zip(self.kp_low.tolist(), spread.tolist()))
+        self._damping = self.damping.tolist()
 
-    def stiffness(self, a: np.ndarray) -> np.ndarray:
+    def stiffness(self, a: Sequence[float]) -> list[float]:
         """Stiffness (Nm/rad) for gain actions ``a`` in ``[-1, 1]^n``."""
-        u = 0.5 * (a + 1.0)
         if self.scale == "log":
-            return self.kp_low * self._kp_ratio ** u
-        return self.kp_low + u * (self.kp_high - self.kp_low)
+            return [low * ratio ** (0.5 * (v + 1.0)) for (low, ratio), v in zip(self._gains, a)]
+        return [low + 0.5 * (v + 1.0) * span for (low, span), v in zip(self._gains, a)]
 
     def stiffness_action(self, kp: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
         kp = np.clip(kp, self.kp_low, self.kp_high)
         if self.scale == "log":
-            u = np.log(kp / self.kp_low) / np.log(self._kp_ratio)
+            u = np.log(kp / self.kp_low) / np.log(self.kp_high / self.kp_low)
         else:
             u = (kp - self.kp_low) / (self.kp_high - self.kp_low)
         return 2.0 * u - 1.0
 
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+    def command(self, a: list[float]) -> dict[str, Sequence[float]]:
         n = self.robot.n_joints
         kp = self.stiffness(a[n:])
-        return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": self._zeros}
+        kd = [d * math.sqrt(k) for d, k in zip(self._damping, kp)]
+        return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": kd, "tau_ff": self._zeros}
 
 
 def _per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
