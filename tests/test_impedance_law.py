@@ -1,9 +1,12 @@
 """The joint-impedance law, evaluated at every physics step."""
 
+import math
+
 import numpy as np
 import pybullet as p
 
 from sb3_vic.envs import HopperEnv
+from sb3_vic.envs.base import all_finite, impedance_law
 
 
 def set_joint_state(env, q, dq):
@@ -83,3 +86,27 @@ def test_law_runs_at_every_physics_step_within_one_held_command():
     assert np.all(np.abs(torques) < 2.5)  # unclipped: the law alone shapes the torque
     assert np.all(np.ptp(torques, axis=0) > 0.05)  # it changed while the command was held
     np.testing.assert_allclose(info["tau"], torques[-1])
+
+
+def test_plain_float_law_equals_the_numpy_formula():
+    """impedance_law (plain floats, for speed) against the module docstring's formula in NumPy."""
+    rng = np.random.default_rng(0)
+    for v_max in (80.0, math.inf):
+        for _ in range(200):
+            q_des, q, tau_ff, comp = rng.uniform(-2, 2, (4, 7))
+            kp, kd = rng.uniform(0, 50, (2, 7))
+            dq = rng.uniform(-100, 100, 7)
+            tau_max = rng.uniform(0.5, 10, 7)
+            tau = kp * (q_des - q) - kd * dq + tau_ff + comp
+            envelope = tau_max * np.maximum(1.0 - np.abs(dq) / v_max, 0.0)
+            limit = np.where(tau * dq > 0.0, envelope, tau_max)
+            expected = np.clip(tau, -limit, limit)
+            held = list(zip(q_des, kp, kd, tau_ff, tau_max))
+            np.testing.assert_allclose(impedance_law(held, q, dq, comp, v_max), expected, rtol=1e-12, atol=1e-12)
+
+
+def test_all_finite_agrees_with_numpy_even_when_the_sum_overflows():
+    for values in ([0.0, 1.0], [np.nan, 1.0], [1.0, np.inf], [-np.inf, np.inf], [1e308, 1e308], [-1e308, -1e308, 5.0]):
+        array = np.array(values)
+        assert all_finite(array) == bool(np.isfinite(array).all()), values
+    assert all_finite(np.array([[1.0, 2.0], [3.0, 4.0]], dtype=np.float32))

@@ -6,8 +6,8 @@ which evaluates the law at every physics step. Desired positions span the joint 
 ``-1`` is the lower limit, ``+1`` the upper one.
 
 The maps run once per env step on 2-14 numbers, so they use plain floats: between PyBullet
-calls, NumPy's per-call cost made the same map cost 20 us per step instead of 4 us (measured in
-the env loop on the 2-core CI machine; BENCHMARKS.md).
+calls, NumPy's per-call cost made the same maps cost about 22 us per env step instead of 7-10 us
+(measured in the env loop on the 2-core CI machine; BENCHMARKS.md).
 """
 
 from __future__ import annotations
