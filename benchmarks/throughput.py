@@ -6,9 +6,11 @@
 (b) the wrapped env (``gym.make``: parametrisation, checker, order enforcing) against the
     unwrapped env fed the same commands;
 (c) peers, as simulated seconds per wall second: pybullet_envs_gymnasium's HopperBulletEnv-v0
-    and gymnasium's MuJoCo Hopper-v5 (``pip install ".[bench]"``), each with its physics rate.
+    and gymnasium's MuJoCo Hopper-v5 (``pip install ".[bench]"``), each with its physics rate;
+(d) ``sb3_vic.train`` against ``rl_zoo3.train`` (TD3, the same id and config, one torch thread
+    each), alternating, the best of two runs each (``--training-steps 0`` skips it).
 
-Each measurement is the best of ``--repeats`` interleaved rounds of ``--steps`` env steps.
+Each env measurement is the best of ``--repeats`` interleaved rounds of ``--steps`` env steps.
 """
 
 from __future__ import annotations
@@ -89,6 +91,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--steps", type=int, default=2000)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--training-steps", type=int, default=4000, help="TD3 steps per (d) run; 0 skips (d)")
     args = parser.parse_args()
     rng = np.random.default_rng(0)
     loops, info = {}, {}
@@ -143,6 +146,25 @@ def main() -> None:
         print(f"| {env_id} | {1 / robot.physics_dt:.0f} | {robot.dt:.4f} | {wrapped:.0f} | {wrapped * robot.dt:.1f} |")
     for name, (_, dt, physics) in peers.items():
         print(f"| {name} | {physics:.0f} | {dt:.4f} | {rate[name]:.0f} | {rate[name] * dt:.1f} |")
+    if args.training_steps > 0:
+        compare_trainers(TRAINING_ENV, args.training_steps)
+
+
+TRAINING_ENV = "sb3_vic/Hopper-VariableGain-v0"
+
+
+def compare_trainers(env_id: str, steps: int) -> None:
+    """(d): SB3's time/fps of ``sb3_vic.train`` and ``rl_zoo3.train``, alternating, best of two each."""
+    from training_speed import sb3_vic_fps, zoo_fps  # this folder's training benchmark
+
+    ours, zoo = [], []
+    for _ in range(2):
+        ours.append(sb3_vic_fps(env_id, steps, []))
+        zoo.append(zoo_fps(env_id, steps, 1))
+    print(f"\n(d) TD3 on {env_id}, {steps} steps after 1000 random ones, one torch thread each (SB3's time/fps)\n")
+    print("| sb3_vic.train | rl_zoo3.train | sb3_vic / rl_zoo3 (goal >= 1.0) |")
+    print("|---|---|---|")
+    print(f"| {max(ours):.0f} | {max(zoo):.0f} | {max(ours) / max(zoo):.2f} |")
 
 
 if __name__ == "__main__":
