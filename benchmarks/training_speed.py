@@ -5,8 +5,9 @@ levers: network size, torch threads, ``train_freq``/``gradient_steps`` and vecto
 through ``sb3_vic.train --hyperparams``; and SBX's TD3 (JAX) with the same hyperparameters
 (``pip install sbx-rl``).
 
-Each row trains ``--steps`` env steps of TD3 on ``--env`` after 1000 random steps and reports
-SB3's own ``time/fps`` (env steps per second of ``learn``, start-up excluded). One run at a
+Each row trains ``--steps`` env steps of TD3 on ``--env`` after 1000 random steps, with seed 0
+(the zoo draws a random seed by default, and the physics' cost depends on the states a run
+visits), and reports SB3's own ``time/fps`` (env steps per second of ``learn``, start-up excluded). One run at a
 time, so each gets the whole machine.
 """
 
@@ -27,8 +28,9 @@ ROOT = Path(__file__).resolve().parents[1]
 def sb3_vic_fps(env: str, steps: int, hyperparams: list[str], threads: int = 1) -> float:
     with tempfile.TemporaryDirectory() as folder:
         subprocess.run([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env", env, "-n", str(steps),
-                        "--eval-freq", "-1", "--no-progress", "-f", folder, "--num-threads", str(threads),
-                        "--hyperparams", "learning_starts:1000", *hyperparams], check=True, capture_output=True)
+                        "--seed", "0", "--eval-freq", "-1", "--no-progress", "-f", folder,
+                        "--num-threads", str(threads), "--hyperparams", "learning_starts:1000", *hyperparams],
+                       check=True, capture_output=True)
         with open(next(Path(folder).rglob("progress.csv"))) as file:
             return float(list(csv.DictReader(file))[-1]["time/fps"])
 
@@ -36,7 +38,7 @@ def sb3_vic_fps(env: str, steps: int, hyperparams: list[str], threads: int = 1) 
 def zoo_fps(env: str, steps: int, threads: int) -> float:
     out = subprocess.run([sys.executable, "-m", "rl_zoo3.train", "--algo", "td3", "--env", env, "--gym-packages",
                           "sb3_vic", "--conf-file", str(ROOT / "zoo_configs" / "td3.yml"), "-n", str(steps),
-                          "--eval-freq", "-1", "--num-threads", str(threads), "-f", tempfile.mkdtemp(),
+                          "--eval-freq", "-1", "--num-threads", str(threads), "-f", tempfile.mkdtemp(), "--seed", "0",
                           "--hyperparams", "learning_starts:1000"], check=True, capture_output=True, text=True).stdout
     return float(re.findall(r"\|\s+fps\s+\|\s+(\d+)", out)[-1])
 

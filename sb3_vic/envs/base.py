@@ -25,6 +25,7 @@ import pybullet as p
 from gymnasium import spaces
 
 COMMAND_KEYS = ("q_des", "kp", "kd", "tau_ff")
+COMMAND_KEY_SET = frozenset(COMMAND_KEYS)
 
 
 class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
@@ -158,12 +159,11 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
 
     def _hold_command(self, action: dict[str, np.ndarray]) -> None:
         """Validate ``action`` and hold it: ``_command`` for info, ``_held`` for :func:`impedance_law`."""
-        if not (isinstance(action, dict) and len(action) == len(COMMAND_KEYS) and all(map(action.__contains__,
-                                                                                          COMMAND_KEYS))):
+        if not isinstance(action, dict) or action.keys() != COMMAND_KEY_SET:
             got = sorted(action) if isinstance(action, dict) else type(action).__name__
             raise ValueError(f"the command must be a dict with keys {list(COMMAND_KEYS)}, got {got}")
         try:
-            stacked = np.array([action["q_des"], action["kp"], action["kd"], action["tau_ff"]], dtype=np.float64)
+            stacked = np.array([action[key] for key in COMMAND_KEYS], dtype=np.float64)
         except (TypeError, ValueError):
             stacked = None
         if stacked is None or stacked.shape != (len(COMMAND_KEYS), self.n_joints):

@@ -50,7 +50,8 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
                              f"got shape {a.shape}")
         if not all_finite(a):
             raise ValueError(f"{type(self).__name__} got a non-finite action {a}; actions must be finite in [-1, 1]")
-        return self.command([1.0 if v > 1.0 else -1.0 if v < -1.0 else v for v in a.tolist()])  # 7x faster than min(max())
+        # clipped with comparisons: 7x faster than min(max()) on plain floats
+        return self.command([1.0 if v > 1.0 else -1.0 if v < -1.0 else v for v in a.tolist()])
 
     def command(self, a: list[float]) -> dict[str, Sequence[float]]:
         """The command for a finite action ``a`` in ``[-1, 1]`` (``action_dim`` floats): each
