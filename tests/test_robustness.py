@@ -39,6 +39,25 @@ def test_bad_env_kwargs_raise_value_error(kwargs, match):
         gym.make("sb3_vic/Hopper-FixedGain-v0", **kwargs)
 
 
+ZERO = [0.0, 0.0]
+
+
+@pytest.mark.parametrize("command, match", [
+    ([0.0, 0.0], "must be a dict with keys"),
+    ({"q_des": ZERO, "kp": ZERO, "kd": ZERO}, "must be a dict with keys"),
+    ({"q_des": ZERO, "kp": ZERO, "kd": ZERO, "tau_ff": ZERO, "extra": ZERO}, "must be a dict with keys"),
+    ({"q_des": [0.0], "kp": ZERO, "kd": ZERO, "tau_ff": ZERO}, r"must be 2 numbers .*'q_des': \(1,\)"),
+    ({"q_des": ["a", "b"], "kp": ZERO, "kd": ZERO, "tau_ff": ZERO}, "must be 2 numbers"),
+    ({"q_des": [np.nan, 0.0], "kp": ZERO, "kd": ZERO, "tau_ff": ZERO}, "must be finite, got {'q_des'"),
+    ({"q_des": ZERO, "kp": [-1.0, 0.0], "kd": ZERO, "tau_ff": ZERO}, "gains must be >= 0"),
+])
+def test_bad_commands_raise_value_error(command, match):
+    env = gym.make("sb3_vic/Hopper-Torque-v0").unwrapped
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=match):
+        env.step(command)
+
+
 @pytest.mark.parametrize("kp_range", [(10.0, 0.5), (0.0, 10.0), (-1.0, 10.0), (5.0, 5.0)])
 def test_bad_gain_ranges_raise_value_error(kp_range):
     with pytest.raises(ValueError, match="kp_range"):

@@ -98,6 +98,8 @@ def test_bad_gains_raise_value_error(hopper, make):
     (np.array([np.nan, 0.0]), "non-finite"),
     (np.array([np.inf, 0.0]), "non-finite"),
     (np.zeros(3), "shape"),
+    ("abc", "numeric action of shape"),
+    (["a", "b"], "numeric action of shape"),
 ])
 def test_bad_actions_raise_value_error(hopper, action, match):
     env = FixedGainPD(hopper, kp=5.0)

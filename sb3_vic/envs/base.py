@@ -168,7 +168,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             stacked = None
         if stacked is None or stacked.shape != (len(COMMAND_KEYS), self.n_joints):
             shapes = {key: np.shape(action[key]) for key in COMMAND_KEYS}
-            raise ValueError(f"each command entry must have shape ({self.n_joints},), got {shapes}")
+            raise ValueError(f"each command entry must be {self.n_joints} numbers (shape ({self.n_joints},)), "
+                             f"got shapes {shapes} in {action!r}")
         if not all_finite(stacked):
             bad = [key for key, row in zip(COMMAND_KEYS, stacked) if not np.isfinite(row).all()]
             raise ValueError(f"command entries must be finite, got {({key: action[key] for key in bad})}")

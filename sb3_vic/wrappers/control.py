@@ -44,7 +44,11 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         self.action_space = spaces.Box(-1.0, 1.0, (action_dim,), dtype=np.float32)
 
     def action(self, action: np.ndarray) -> dict[str, Sequence[float]]:
-        a = np.asarray(action, dtype=np.float64)
+        try:
+            a = np.asarray(action, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"{type(self).__name__} expects a numeric action of shape {self.action_space.shape} "
+                             f"in [-1, 1], got {action!r}") from None
         if a.shape != self.action_space.shape:
             raise ValueError(f"{type(self).__name__} expects an action of shape {self.action_space.shape}, "
                              f"got shape {a.shape}")
