@@ -48,6 +48,7 @@ ZERO = [0.0, 0.0]
     ({"q_des": ZERO, "kp": ZERO, "kd": ZERO, "tau_ff": ZERO, "extra": ZERO}, "must be a dict with keys"),
     ({"q_des": [0.0], "kp": ZERO, "kd": ZERO, "tau_ff": ZERO}, r"must be 2 numbers .*'q_des': \(1,\)"),
     ({"q_des": ["a", "b"], "kp": ZERO, "kd": ZERO, "tau_ff": ZERO}, "must be 2 numbers"),
+    ({"q_des": [[1.0], [2.0, 3.0]], "kp": ZERO, "kd": ZERO, "tau_ff": ZERO}, "'q_des': 'ragged'"),
     ({"q_des": [np.nan, 0.0], "kp": ZERO, "kd": ZERO, "tau_ff": ZERO}, "must be finite, got {'q_des'"),
     ({"q_des": ZERO, "kp": [-1.0, 0.0], "kd": ZERO, "tau_ff": ZERO}, "gains must be >= 0"),
 ])

@@ -167,7 +167,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         except (TypeError, ValueError):
             stacked = None
         if stacked is None or stacked.shape != (len(COMMAND_KEYS), self.n_joints):
-            shapes = {key: np.shape(action[key]) for key in COMMAND_KEYS}
+            shapes = {key: _shape_of(action[key]) for key in COMMAND_KEYS}
             raise ValueError(f"each command entry must be {self.n_joints} numbers (shape ({self.n_joints},)), "
                              f"got shapes {shapes} in {action!r}")
         if not all_finite(stacked):
@@ -273,6 +273,14 @@ def impedance_law(
             limit = tau_max
         tau.append(limit if t > limit else -limit if t < -limit else t)
     return tau
+
+
+def _shape_of(value: Any) -> tuple[int, ...] | str:
+    """``np.shape(value)``, or ``"ragged"`` for nested sequences of unequal lengths."""
+    try:
+        return np.shape(value)
+    except ValueError:
+        return "ragged"
 
 
 def all_finite(array: np.ndarray) -> bool:
