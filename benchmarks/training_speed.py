@@ -7,8 +7,8 @@ through ``sb3_vic.train --hyperparams``; and SBX's TD3 (JAX) with the same hyper
 
 Each row trains ``--steps`` env steps of TD3 on ``--env`` after 1000 random steps, with seed 0
 (the zoo draws a random seed by default, and the physics' cost depends on the states a run
-visits), and reports SB3's own ``time/fps`` (env steps per second of ``learn``, start-up excluded). One run at a
-time, so each gets the whole machine.
+visits), and reports SB3's own ``time/fps`` (env steps per second of ``learn``, start-up
+excluded). One run at a time, so each gets the whole machine.
 """
 
 from __future__ import annotations
@@ -25,9 +25,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def sb3_vic_fps(env: str, steps: int, hyperparams: list[str], threads: int = 1) -> float:
+def sb3_vic_fps(env: str, steps: int, hyperparams: list[str], threads: int = 1,
+                launcher: tuple[str, ...] = ("-m", "sb3_vic.train")) -> float:
+    """SB3's time/fps of an ``sb3_vic.train`` run; ``launcher`` is how Python starts it."""
     with tempfile.TemporaryDirectory() as folder:
-        subprocess.run([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env", env, "-n", str(steps),
+        subprocess.run([sys.executable, *launcher, "--algo", "td3", "--env", env, "-n", str(steps),
                         "--seed", "0", "--eval-freq", "-1", "--no-progress", "-f", folder,
                         "--num-threads", str(threads), "--hyperparams", "learning_starts:1000", *hyperparams],
                        check=True, capture_output=True)

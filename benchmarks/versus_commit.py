@@ -14,12 +14,13 @@ removed and the tree goes first on ``sys.path``.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+from training_speed import sb3_vic_fps  # this folder's training benchmark
 
 ROOT = Path(__file__).resolve().parents[1]
 TRAINING_ENV = "sb3_vic/Hopper-VariableGain-v0"
@@ -65,16 +66,6 @@ def env_rates(tree: Path) -> dict[str, float]:
     return json.loads(out.strip().splitlines()[-1])
 
 
-def training_fps(tree: Path, steps: int) -> float:
-    with tempfile.TemporaryDirectory() as folder:
-        subprocess.run([sys.executable, "-c", TRAIN, str(tree), "--algo", "td3", "--env", TRAINING_ENV,
-                        "-n", str(steps), "--seed", "0", "--eval-freq", "-1", "--no-progress", "-f", folder,
-                        "--num-threads", "1", "--hyperparams", "learning_starts:1000"],
-                       check=True, capture_output=True, cwd=tempfile.gettempdir())
-        with open(next(Path(folder).rglob("progress.csv"))) as file:
-            return float(list(csv.DictReader(file))[-1]["time/fps"])
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("commit", help="the earlier commit, e.g. 68bb1ab")
@@ -93,7 +84,8 @@ def main() -> None:
                 for name, tree in trees.items():
                     envs[name].append(env_rates(tree))
                     if args.training_steps > 0:
-                        fps[name].append(training_fps(tree, args.training_steps))
+                        fps[name].append(sb3_vic_fps(TRAINING_ENV, args.training_steps, [],
+                                                     launcher=("-c", TRAIN, str(tree))))
         finally:
             subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(before)], check=True)
     print(f"\nwrapped env steps/s, {args.commit} (before) against this checkout (after), best of {args.rounds} "
