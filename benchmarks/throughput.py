@@ -147,21 +147,19 @@ def main() -> None:
     for name, (_, dt, physics) in peers.items():
         print(f"| {name} | {physics:.0f} | {dt:.4f} | {rate[name]:.0f} | {rate[name] * dt:.1f} |")
     if args.training_steps > 0:
-        compare_trainers(TRAINING_ENV, args.training_steps)
+        compare_trainers(args.training_steps)
 
 
-TRAINING_ENV = "sb3_vic/Hopper-VariableGain-v0"
-
-
-def compare_trainers(env_id: str, steps: int) -> None:
+def compare_trainers(steps: int) -> None:
     """(d): SB3's time/fps of ``sb3_vic.train`` and ``rl_zoo3.train``, alternating, best of two each."""
-    from training_speed import sb3_vic_fps, zoo_fps  # this folder's training benchmark
+    from training_speed import TRAINING_ENV, sb3_vic_fps, zoo_fps  # this folder's training benchmark
 
     ours, zoo = [], []
     for _ in range(2):
-        ours.append(sb3_vic_fps(env_id, steps, []))
-        zoo.append(zoo_fps(env_id, steps, 1))
-    print(f"\n(d) TD3 on {env_id}, {steps} steps after 1000 random ones, one torch thread each (SB3's time/fps)\n")
+        ours.append(sb3_vic_fps(TRAINING_ENV, steps, []))
+        zoo.append(zoo_fps(TRAINING_ENV, steps, 1))
+    print(f"\n(d) TD3 on {TRAINING_ENV}, {steps} steps after 1000 random ones, one torch thread each "
+          "(SB3's time/fps)\n")
     print("| sb3_vic.train | rl_zoo3.train | sb3_vic / rl_zoo3 (goal >= 1.0) |")
     print("|---|---|---|")
     print(f"| {max(ours):.0f} | {max(zoo):.0f} | {max(ours) / max(zoo):.2f} |")

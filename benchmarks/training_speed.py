@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+TRAINING_ENV = "sb3_vic/Hopper-VariableGain-v0"  # the id every training comparison uses by default
 
 
 def sb3_vic_fps(env: str, steps: int, hyperparams: list[str], threads: int = 1,
@@ -72,7 +73,7 @@ def direct_fps(env: str, steps: int, backend: str) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--env", default="sb3_vic/Hopper-VariableGain-v0")
+    parser.add_argument("--env", default=TRAINING_ENV)
     parser.add_argument("--steps", type=int, default=6000)
     parser.add_argument("--skip-sbx", action="store_true")
     args = parser.parse_args()

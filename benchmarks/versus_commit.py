@@ -20,10 +20,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-from training_speed import sb3_vic_fps  # this folder's training benchmark
+from training_speed import TRAINING_ENV, sb3_vic_fps  # this folder's training benchmark
 
 ROOT = Path(__file__).resolve().parents[1]
-TRAINING_ENV = "sb3_vic/Hopper-VariableGain-v0"
 IDS = [f"sb3_vic/{task}-{control}-v0" for task in ("Hopper", "KukaCircle")
        for control in ("Torque", "FixedGain", "VariableGain")]
 
