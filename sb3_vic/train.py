@@ -134,6 +134,17 @@ def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:
     return kwargs
 
 
+def with_foreach_optimizer(policy_kwargs: dict[str, Any] | None) -> dict[str, Any]:
+    """``policy_kwargs`` asking PyTorch's Adam for its multi-tensor ("foreach") implementation,
+    unless they choose their own optimizer or set ``foreach``. On CPU, Adam otherwise updates
+    one tensor at a time; foreach gives the same parameters bit for bit and makes a TD3
+    gradient step with [64, 64] networks about 1.1x faster here (BENCHMARKS.md)."""
+    policy_kwargs = dict(policy_kwargs or {})
+    if "optimizer_class" not in policy_kwargs:
+        policy_kwargs["optimizer_kwargs"] = {"foreach": True, **(policy_kwargs.get("optimizer_kwargs") or {})}
+    return policy_kwargs
+
+
 def next_run_dir(log_folder: str | Path, algo: str, env_id: str) -> Path:
     """``<log_folder>/<algo>/<env>_<n>`` with the first ``n`` not yet taken (runs are never overwritten)."""
     name = env_id.split("/")[-1]
@@ -203,6 +214,8 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
         model.load_replay_buffer(checkpoint / "replay_buffer.pkl")
     else:
         kwargs = algo_kwargs(hyperparams, env.action_space.shape[0])
+        if config.get("backend", "sb3") == "sb3":
+            kwargs["policy_kwargs"] = with_foreach_optimizer(kwargs.get("policy_kwargs"))
         model = algo(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
         (run_dir / "config.yml").write_text(yaml.safe_dump(_plain(config), sort_keys=False))
     segment = len(list(run_dir.glob("progress*.csv")))
