@@ -36,6 +36,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 import sb3_vic
 from sb3_vic.callbacks import ImpedanceFigureCallback, ImpedanceLoggerCallback
 from sb3_vic.config import ALGOS, ConfigError, entry_for, load_config, packaged_config, parse_key_values, parse_value
+from sb3_vic.policies import MlpPolicy
 
 BACKENDS = ("sb3", "sbx")
 
@@ -134,15 +135,23 @@ def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:
     return kwargs
 
 
-def with_foreach_optimizer(policy_kwargs: dict[str, Any] | None) -> dict[str, Any]:
-    """``policy_kwargs`` asking PyTorch's Adam for its multi-tensor ("foreach") implementation,
-    unless they choose their own optimizer or set ``foreach``. On CPU, Adam otherwise updates
-    one tensor at a time; foreach gives the same parameters bit for bit and makes a TD3
-    gradient step with [64, 64] networks about 1.1x faster here (BENCHMARKS.md)."""
-    policy_kwargs = dict(policy_kwargs or {})
+def with_fast_implementations(kwargs: dict[str, Any]) -> dict[str, Any]:
+    """SB3 constructor ``kwargs`` with two implementations that give the same updates bit for
+    bit and are faster on CPU (each about 1.03-1.09x per TD3 training step with [64, 64]
+    networks here; BENCHMARKS.md):
+
+    - :class:`sb3_vic.policies.MlpPolicy` for SB3's ``"MlpPolicy"``: a cheaper train/eval switch;
+    - PyTorch's multi-tensor ("foreach") Adam, which on CPU otherwise updates one tensor at a
+      time, unless ``policy_kwargs`` choose their own optimizer or set ``foreach``.
+    """
+    kwargs = dict(kwargs)
+    if kwargs.get("policy") == "MlpPolicy":
+        kwargs["policy"] = MlpPolicy
+    policy_kwargs = dict(kwargs.get("policy_kwargs") or {})
     if "optimizer_class" not in policy_kwargs:
         policy_kwargs["optimizer_kwargs"] = {"foreach": True, **(policy_kwargs.get("optimizer_kwargs") or {})}
-    return policy_kwargs
+    kwargs["policy_kwargs"] = policy_kwargs
+    return kwargs
 
 
 def next_run_dir(log_folder: str | Path, algo: str, env_id: str) -> Path:
@@ -215,7 +224,7 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
     else:
         kwargs = algo_kwargs(hyperparams, env.action_space.shape[0])
         if config.get("backend", "sb3") == "sb3":
-            kwargs["policy_kwargs"] = with_foreach_optimizer(kwargs.get("policy_kwargs"))
+            kwargs = with_fast_implementations(kwargs)
         model = algo(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
         (run_dir / "config.yml").write_text(yaml.safe_dump(_plain(config), sort_keys=False))
     segment = len(list(run_dir.glob("progress*.csv")))

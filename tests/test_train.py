@@ -9,10 +9,11 @@ import numpy as np
 import pytest
 import torch
 import yaml
-from stable_baselines3 import TD3
+from stable_baselines3 import DDPG, TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from sb3_vic.train import main, with_foreach_optimizer
+from sb3_vic.policies import MlpPolicy
+from sb3_vic.train import main, with_fast_implementations
 
 ROOT = Path(__file__).resolve().parents[1]
 SHORT = ["-n", "400", "--eval-freq", "200", "--eval-episodes", "1", "--no-progress",
@@ -47,25 +48,39 @@ def test_runs_are_never_overwritten_and_models_load(tmp_path):
     assert runs == ["Hopper-FixedGain-Tracking-v0_1", "Hopper-FixedGain-Tracking-v0_2"]
     model = TD3.load(tmp_path / "td3" / runs[0] / "final_model.zip")
     assert model.action_space.shape == (2,)
+    assert isinstance(model.policy, MlpPolicy)
     assert model.actor.optimizer.defaults["foreach"] and model.critic.optimizer.defaults["foreach"]
 
 
-def test_foreach_optimizer_is_the_default_unless_the_config_chooses():
-    assert with_foreach_optimizer({"net_arch": [64]}) == {"net_arch": [64], "optimizer_kwargs": {"foreach": True}}
-    assert with_foreach_optimizer(None) == {"optimizer_kwargs": {"foreach": True}}
-    assert with_foreach_optimizer({"optimizer_kwargs": {"foreach": False, "eps": 1e-5}})["optimizer_kwargs"] == \
-        {"foreach": False, "eps": 1e-5}
-    assert with_foreach_optimizer({"optimizer_class": torch.optim.SGD}) == {"optimizer_class": torch.optim.SGD}
+def test_fast_implementations_are_the_default_unless_the_config_chooses():
+    fast = with_fast_implementations({"policy": "MlpPolicy", "policy_kwargs": {"net_arch": [64]}})
+    assert fast == {"policy": MlpPolicy, "policy_kwargs": {"net_arch": [64], "optimizer_kwargs": {"foreach": True}}}
+    assert with_fast_implementations({})["policy_kwargs"] == {"optimizer_kwargs": {"foreach": True}}
+    own = {"optimizer_kwargs": {"foreach": False, "eps": 1e-5}}
+    assert with_fast_implementations({"policy_kwargs": own})["policy_kwargs"] == own
+    assert with_fast_implementations({"policy_kwargs": {"optimizer_class": torch.optim.SGD}})["policy_kwargs"] == \
+        {"optimizer_class": torch.optim.SGD}
 
 
-def test_foreach_adam_trains_to_the_same_parameters_bit_for_bit():
-    def parameters(policy_kwargs):
-        model = TD3("MlpPolicy", gym.make("sb3_vic/Hopper-VariableGain-v0"), learning_starts=100, batch_size=32,
-                    policy_kwargs={"net_arch": [16, 16], **policy_kwargs}, seed=0)
+@pytest.mark.parametrize("algo", [TD3, DDPG])
+def test_fast_implementations_train_to_the_same_parameters_bit_for_bit(algo):
+    def parameters(kwargs):
+        model = algo(env=gym.make("sb3_vic/Hopper-VariableGain-v0"), learning_starts=100, batch_size=32, seed=0,
+                     **kwargs)
         model.learn(300)
         return torch.cat([p.detach().flatten() for p in model.policy.parameters()])
 
-    assert torch.equal(parameters({}), parameters(with_foreach_optimizer({})))
+    sb3 = {"policy": "MlpPolicy", "policy_kwargs": {"net_arch": [16, 16]}}
+    assert torch.equal(parameters(sb3), parameters(with_fast_implementations(sb3)))
+
+
+def test_training_mode_switch_reaches_every_actor_and_critic_module():
+    policy = TD3("MlpPolicy", gym.make("sb3_vic/Hopper-VariableGain-v0"), policy_kwargs={"net_arch": [8]}).policy
+    fast = TD3(MlpPolicy, gym.make("sb3_vic/Hopper-VariableGain-v0"), policy_kwargs={"net_arch": [8]}).policy
+    for mode in (True, False, True):
+        policy.set_training_mode(mode)
+        fast.set_training_mode(mode)
+        assert [m.training for m in fast.modules()] == [m.training for m in policy.modules()]
 
 
 def run_cli(*args, cwd=ROOT):
