@@ -8,7 +8,7 @@
 (c) peers, as simulated seconds per wall second: pybullet_envs_gymnasium's HopperBulletEnv-v0
     and gymnasium's MuJoCo Hopper-v5 (``pip install ".[bench]"``), each with its physics rate;
 (d) ``sb3_vic.train`` against ``rl_zoo3.train`` (TD3, the same id and config, one torch thread
-    each), alternating, the best of two runs each (``--training-steps 0`` skips it).
+    each), in ``--pairs`` pairs of runs side by side (``--training-steps 0`` skips it).
 
 Each env measurement is the best of ``--repeats`` interleaved rounds of ``--steps`` env steps.
 """
@@ -91,7 +91,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--steps", type=int, default=2000)
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--training-steps", type=int, default=4000, help="TD3 steps per (d) run; 0 skips (d)")
+    parser.add_argument("--training-steps", type=int, default=6000, help="TD3 steps per (d) run; 0 skips (d)")
+    parser.add_argument("--pairs", type=int, default=3, help="(d) pairs of runs side by side")
     args = parser.parse_args()
     rng = np.random.default_rng(0)
     loops, info = {}, {}
@@ -147,22 +148,9 @@ def main() -> None:
     for name, (_, dt, physics) in peers.items():
         print(f"| {name} | {physics:.0f} | {dt:.4f} | {rate[name]:.0f} | {rate[name] * dt:.1f} |")
     if args.training_steps > 0:
-        compare_trainers(args.training_steps)
+        from training_speed import TRAINING_ENV, print_versus_zoo, versus_zoo  # this folder's training benchmark
 
-
-def compare_trainers(steps: int) -> None:
-    """(d): SB3's time/fps of ``sb3_vic.train`` and ``rl_zoo3.train``, alternating, best of two each."""
-    from training_speed import TRAINING_ENV, sb3_vic_fps, zoo_fps  # this folder's training benchmark
-
-    ours, zoo = [], []
-    for _ in range(2):
-        ours.append(sb3_vic_fps(TRAINING_ENV, steps, []))
-        zoo.append(zoo_fps(TRAINING_ENV, steps, 1))
-    print(f"\n(d) TD3 on {TRAINING_ENV}, {steps} steps after 1000 random ones, one torch thread each "
-          "(SB3's time/fps)\n")
-    print("| sb3_vic.train | rl_zoo3.train | sb3_vic / rl_zoo3 (goal >= 1.0) |")
-    print("|---|---|---|")
-    print(f"| {max(ours):.0f} | {max(zoo):.0f} | {max(ours) / max(zoo):.2f} |")
+        print_versus_zoo(TRAINING_ENV, args.training_steps, versus_zoo(TRAINING_ENV, args.training_steps, args.pairs))
 
 
 if __name__ == "__main__":

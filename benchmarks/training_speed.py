@@ -1,6 +1,6 @@
 """Training throughput, measured side by side in one run: ``python benchmarks/training_speed.py``.
 
-(d) ``sb3_vic.train`` against ``rl_zoo3.train`` on the same id and config;
+(d) ``sb3_vic.train`` against ``rl_zoo3.train`` on the same id and config, in pairs side by side;
 levers: network size, torch threads, ``train_freq``/``gradient_steps`` and vectorised envs
 through ``sb3_vic.train --hyperparams``; and SBX's TD3 (JAX) with the same hyperparameters
 (``pip install sbx-rl``).
@@ -16,10 +16,12 @@ from __future__ import annotations
 import argparse
 import csv
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -46,25 +48,50 @@ def zoo_fps(env: str, steps: int, threads: int) -> float:
     return float(re.findall(r"\|\s+fps\s+\|\s+(\d+)", out)[-1])
 
 
+def versus_zoo(env: str, steps: int, pairs: int) -> list[tuple[float, float]]:
+    """(d): ``pairs`` times, ``sb3_vic.train`` and ``rl_zoo3.train`` side by side (both at once,
+    one torch thread each, so both see the same load on the machine), as (sb3_vic, rl_zoo3)
+    time/fps pairs. Runs one after the other moved by +-5-8% between runs here."""
+    with ThreadPoolExecutor(2) as pool:
+        return [tuple(future.result() for future in (pool.submit(sb3_vic_fps, env, steps, []),
+                                                      pool.submit(zoo_fps, env, steps, 1)))
+                for _ in range(pairs)]
+
+
+def print_versus_zoo(env: str, steps: int, pairs: list[tuple[float, float]]) -> None:
+    ratios = sorted(ours / zoo for ours, zoo in pairs)
+    print(f"\n(d) TD3 on {env}, {steps} steps after 1000 random ones, {len(pairs)} pairs of runs side by side, "
+          "one torch thread each (SB3's time/fps)\n")
+    print("| sb3_vic.train | rl_zoo3.train | sb3_vic / rl_zoo3 (goal >= 1.0) |")
+    print("|---|---|---|")
+    for ours, zoo in pairs:
+        print(f"| {ours:.0f} | {zoo:.0f} | {ours / zoo:.2f} |")
+    print(f"\nmedian ratio {statistics.median(ratios):.2f}, range {ratios[0]:.2f}-{ratios[-1]:.2f}")
+
+
 def direct_fps(env: str, steps: int, backend: str) -> float:
-    """TD3 built in this process from ``sbx`` or ``stable_baselines3``, timed after 1200 warm-up steps."""
+    """TD3 built in this process from ``sbx`` or ``stable_baselines3`` (with the implementations
+    ``sb3_vic.train`` picks), timed after 1200 warm-up steps."""
     import gymnasium as gym
     import numpy as np
     import torch
     from stable_baselines3.common.noise import NormalActionNoise
 
     import sb3_vic  # noqa: F401
+    from sb3_vic.train import with_fast_implementations
 
+    policy = {"policy": "MlpPolicy", "policy_kwargs": {"net_arch": [64, 64]}}
     if backend == "sbx":
         from sbx import TD3
     else:
         from stable_baselines3 import TD3
+        policy = with_fast_implementations(policy)
     torch.set_num_threads(1)
     train_env = gym.make(env)
     n = train_env.action_space.shape[0]
-    model = TD3("MlpPolicy", train_env, learning_rate=1e-3, buffer_size=200000, learning_starts=1000,
-                batch_size=256, gamma=0.98, train_freq=1, gradient_steps=1, policy_kwargs={"net_arch": [64, 64]},
-                action_noise=NormalActionNoise(np.zeros(n), 0.3 * np.ones(n)), seed=0)
+    noise = NormalActionNoise(np.zeros(n), 0.3 * np.ones(n))
+    model = TD3(env=train_env, learning_rate=1e-3, buffer_size=200000, learning_starts=1000, batch_size=256,
+                gamma=0.98, train_freq=1, gradient_steps=1, action_noise=noise, seed=0, **policy)
     model.learn(1200)  # SBX compiles here, outside the timing
     start = time.perf_counter()
     model.learn(steps, reset_num_timesteps=False)
@@ -76,6 +103,7 @@ def main() -> None:
     parser.add_argument("--env", default=TRAINING_ENV)
     parser.add_argument("--steps", type=int, default=6000)
     parser.add_argument("--skip-sbx", action="store_true")
+    parser.add_argument("--pairs", type=int, default=3, help="alternating sb3_vic.train / rl_zoo3.train pairs for (d)")
     args = parser.parse_args()
     rows: list[tuple[str, float]] = []
     env, steps = args.env, args.steps
@@ -88,6 +116,8 @@ def main() -> None:
                  sb3_vic_fps(env, steps, ["policy_kwargs:dict(net_arch=[400,300])"])))
     rows.append(("sb3_vic.train, train_freq 4, gradient_steps 4", sb3_vic_fps(env, steps, ["train_freq:4",
                                                                                           "gradient_steps:4"])))
+    rows.append(("sb3_vic.train, fused Adam (not bit for bit the same)",
+                 sb3_vic_fps(env, steps, ["policy_kwargs:dict(net_arch=[64, 64], optimizer_kwargs=dict(fused=True))"])))
     rows.append(("sb3_vic.train, 2 envs (DummyVecEnv), gradient_steps 2",
                  sb3_vic_fps(env, steps, ["n_envs:2", "gradient_steps:2"])))
     if not args.skip_sbx:
@@ -100,6 +130,8 @@ def main() -> None:
     print("|---|---|---|")
     for name, fps in rows:
         print(f"| {name} | {fps:.0f} | {fps / base:.2f} |")
+    if args.pairs > 0:
+        print_versus_zoo(env, steps, versus_zoo(env, steps, args.pairs))
 
 
 if __name__ == "__main__":
