@@ -28,7 +28,7 @@ def time_to_hop(seed: int, hyperparams: list[str], env_kwargs: list[str], max_st
     from stable_baselines3.common.callbacks import BaseCallback
 
     from sb3_vic.evaluation import episode_metrics, rollout
-    from sb3_vic.train import algo_class, algo_kwargs, build_parser, make_envs, resolve_config
+    from sb3_vic.train import build_parser, make_envs, new_model, resolve_config
 
     torch.set_num_threads(1)
     args = build_parser().parse_args(["--algo", "td3", "--env", ENV_ID, "--seed", str(seed), "--backend", backend,
@@ -36,8 +36,7 @@ def time_to_hop(seed: int, hyperparams: list[str], env_kwargs: list[str], max_st
                                       *(["--env-kwargs", *env_kwargs] if env_kwargs else [])])
     config = resolve_config(args)
     env = make_envs(config, seed, int(config["hyperparams"].get("n_envs", 1)))
-    model = algo_class("td3", backend)(env=env, seed=seed, device="cpu", verbose=0,
-                                **algo_kwargs(config["hyperparams"], env.action_space.shape[0]))
+    model = new_model(config, env, device="cpu")
 
     class StopAtFirstHop(BaseCallback):
         hopped_at: int | None = None

@@ -154,6 +154,15 @@ def with_fast_implementations(kwargs: dict[str, Any]) -> dict[str, Any]:
     return kwargs
 
 
+def new_model(config: dict[str, Any], env: VecEnv, device: str = "auto") -> BaseAlgorithm:
+    """The untrained algorithm ``config`` describes, on ``env`` (with the fast implementations on SB3)."""
+    backend = config.get("backend", "sb3")
+    kwargs = algo_kwargs(config["hyperparams"], env.action_space.shape[0])
+    if backend == "sb3":
+        kwargs = with_fast_implementations(kwargs)
+    return algo_class(config["algo"], backend)(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
+
+
 def next_run_dir(log_folder: str | Path, algo: str, env_id: str) -> Path:
     """``<log_folder>/<algo>/<env>_<n>`` with the first ``n`` not yet taken (runs are never overwritten)."""
     name = env_id.split("/")[-1]
@@ -217,15 +226,12 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
             normalize_kwargs = hyperparams["normalize"] if isinstance(hyperparams["normalize"], dict) else {}
             env = VecNormalize(env, **normalize_kwargs)
         eval_env = VecNormalize(eval_env, training=False, norm_reward=False)
-    algo = algo_class(config["algo"], config.get("backend", "sb3"))
     if resume:
+        algo = algo_class(config["algo"], config.get("backend", "sb3"))
         model = algo.load(checkpoint / "model.zip", env=env, device=device)
         model.load_replay_buffer(checkpoint / "replay_buffer.pkl")
     else:
-        kwargs = algo_kwargs(hyperparams, env.action_space.shape[0])
-        if config.get("backend", "sb3") == "sb3":
-            kwargs = with_fast_implementations(kwargs)
-        model = algo(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
+        model = new_model(config, env, device)
         (run_dir / "config.yml").write_text(yaml.safe_dump(_plain(config), sort_keys=False))
     segment = len(list(run_dir.glob("progress*.csv")))
     csv_name = "progress.csv" if segment == 0 else f"progress_{segment + 1}.csv"  # earlier segments are kept
