@@ -142,14 +142,15 @@ def with_fast_implementations(kwargs: dict[str, Any]) -> dict[str, Any]:
 
     - :class:`sb3_vic.policies.MlpPolicy` for SB3's ``"MlpPolicy"``: a cheaper train/eval switch;
     - PyTorch's multi-tensor ("foreach") Adam, which on CPU otherwise updates one tensor at a
-      time, unless ``policy_kwargs`` choose their own optimizer or set ``foreach``.
+      time, unless ``policy_kwargs`` choose their own optimizer or set ``foreach`` or ``fused``.
     """
     kwargs = dict(kwargs)
     if kwargs.get("policy") == "MlpPolicy":
         kwargs["policy"] = MlpPolicy
     policy_kwargs = dict(kwargs.get("policy_kwargs") or {})
-    if "optimizer_class" not in policy_kwargs:
-        policy_kwargs["optimizer_kwargs"] = {"foreach": True, **(policy_kwargs.get("optimizer_kwargs") or {})}
+    optimizer_kwargs = policy_kwargs.get("optimizer_kwargs") or {}
+    if "optimizer_class" not in policy_kwargs and not {"foreach", "fused"} & set(optimizer_kwargs):
+        policy_kwargs["optimizer_kwargs"] = {"foreach": True, **optimizer_kwargs}
     kwargs["policy_kwargs"] = policy_kwargs
     return kwargs
 

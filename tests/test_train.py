@@ -56,8 +56,8 @@ def test_fast_implementations_are_the_default_unless_the_config_chooses():
     fast = with_fast_implementations({"policy": "MlpPolicy", "policy_kwargs": {"net_arch": [64]}})
     assert fast == {"policy": MlpPolicy, "policy_kwargs": {"net_arch": [64], "optimizer_kwargs": {"foreach": True}}}
     assert with_fast_implementations({})["policy_kwargs"] == {"optimizer_kwargs": {"foreach": True}}
-    own = {"optimizer_kwargs": {"foreach": False, "eps": 1e-5}}
-    assert with_fast_implementations({"policy_kwargs": own})["policy_kwargs"] == own
+    for own in ({"optimizer_kwargs": {"foreach": False, "eps": 1e-5}}, {"optimizer_kwargs": {"fused": True}}):
+        assert with_fast_implementations({"policy_kwargs": own})["policy_kwargs"] == own
     assert with_fast_implementations({"policy_kwargs": {"optimizer_class": torch.optim.SGD}})["policy_kwargs"] == \
         {"optimizer_class": torch.optim.SGD}
 
