@@ -1,14 +1,15 @@
 """Training throughput, measured side by side in one run: ``python benchmarks/training_speed.py``.
 
-(d) ``sb3_vic.train`` against ``rl_zoo3.train`` on the same id and config, in pairs side by side;
-levers: network size, torch threads, ``train_freq``/``gradient_steps`` and vectorised envs
-through ``sb3_vic.train --hyperparams``; and SBX's TD3 (JAX) with the same hyperparameters
-(``pip install sbx-rl``).
+Levers: network size, ``train_freq``/``gradient_steps``, vectorised envs, fused Adam and torch
+threads through ``sb3_vic.train --hyperparams``, and SBX's TD3 (JAX) with the same
+hyperparameters (``pip install sbx-rl``); (d) ``sb3_vic.train`` against ``rl_zoo3.train`` on the
+same id and config.
 
-Each row trains ``--steps`` env steps of TD3 on ``--env`` after 1000 random steps, with seed 0
+Each run trains ``--steps`` env steps of TD3 on ``--env`` after 1000 random steps, with seed 0
 (the zoo draws a random seed by default, and the physics' cost depends on the states a run
 visits), and reports SB3's own ``time/fps`` (env steps per second of ``learn``, start-up
-excluded). One run at a time, so each gets the whole machine.
+excluded). Each row runs side by side with its reference, one torch thread each, so that both
+see the same load on this shared machine; only the thread-count row runs alone.
 """
 
 from __future__ import annotations
@@ -21,8 +22,10 @@ import subprocess
 import sys
 import tempfile
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 from pathlib import Path
+from typing import Callable
 
 ROOT = Path(__file__).resolve().parents[1]
 TRAINING_ENV = "sb3_vic/Hopper-VariableGain-v0"  # the id every training comparison uses by default
@@ -48,14 +51,17 @@ def zoo_fps(env: str, steps: int, threads: int) -> float:
     return float(re.findall(r"\|\s+fps\s+\|\s+(\d+)", out)[-1])
 
 
+def side_by_side(first: Callable[[], float], second: Callable[[], float]) -> tuple[float, float]:
+    """Both measurements at once, each in its own process, so both see the same load on the machine."""
+    with ProcessPoolExecutor(2) as pool:
+        futures = pool.submit(first), pool.submit(second)
+        return futures[0].result(), futures[1].result()
+
+
 def versus_zoo(env: str, steps: int, pairs: int) -> list[tuple[float, float]]:
-    """(d): ``pairs`` times, ``sb3_vic.train`` and ``rl_zoo3.train`` side by side (both at once,
-    one torch thread each, so both see the same load on the machine), as (sb3_vic, rl_zoo3)
-    time/fps pairs. Runs one after the other moved by +-5-8% between runs here."""
-    with ThreadPoolExecutor(2) as pool:
-        return [tuple(future.result() for future in (pool.submit(sb3_vic_fps, env, steps, []),
-                                                      pool.submit(zoo_fps, env, steps, 1)))
-                for _ in range(pairs)]
+    """(d): ``pairs`` times, ``sb3_vic.train`` and ``rl_zoo3.train`` side by side (one torch thread
+    each), as (sb3_vic, rl_zoo3) time/fps pairs. Runs one after the other moved by 5-8% here."""
+    return [side_by_side(partial(sb3_vic_fps, env, steps, []), partial(zoo_fps, env, steps, 1)) for _ in range(pairs)]
 
 
 def print_versus_zoo(env: str, steps: int, pairs: list[tuple[float, float]]) -> None:
@@ -103,33 +109,31 @@ def main() -> None:
     parser.add_argument("--env", default=TRAINING_ENV)
     parser.add_argument("--steps", type=int, default=6000)
     parser.add_argument("--skip-sbx", action="store_true")
-    parser.add_argument("--pairs", type=int, default=3, help="alternating sb3_vic.train / rl_zoo3.train pairs for (d)")
+    parser.add_argument("--pairs", type=int, default=3, help="(d): sb3_vic.train / rl_zoo3.train pairs side by side")
     args = parser.parse_args()
-    rows: list[tuple[str, float]] = []
     env, steps = args.env, args.steps
-    rows.append(("sb3_vic.train, default config ([64, 64], 1 thread)", sb3_vic_fps(env, steps, [])))
-    rows.append(("rl_zoo3.train, same config, 1 thread", zoo_fps(env, steps, 1)))
-    rows.append(("rl_zoo3.train, same config, torch's default threads", zoo_fps(env, steps, -1)))
-    rows.append(("sb3_vic.train, [64, 64], 2 threads", sb3_vic_fps(env, steps, [], threads=2)))
-    rows.append(("sb3_vic.train, [256, 256]", sb3_vic_fps(env, steps, ["policy_kwargs:dict(net_arch=[256,256])"])))
-    rows.append(("sb3_vic.train, [400, 300] (rl_zoo3's PyBullet default)",
-                 sb3_vic_fps(env, steps, ["policy_kwargs:dict(net_arch=[400,300])"])))
-    rows.append(("sb3_vic.train, train_freq 4, gradient_steps 4", sb3_vic_fps(env, steps, ["train_freq:4",
-                                                                                          "gradient_steps:4"])))
-    rows.append(("sb3_vic.train, fused Adam (not bit for bit the same)",
-                 sb3_vic_fps(env, steps, ["policy_kwargs:dict(net_arch=[64, 64], optimizer_kwargs=dict(fused=True))"])))
-    rows.append(("sb3_vic.train, 2 envs (DummyVecEnv), gradient_steps 2",
-                 sb3_vic_fps(env, steps, ["n_envs:2", "gradient_steps:2"])))
+    default = partial(sb3_vic_fps, env, steps, [])
+    levers = {
+        "[256, 256] networks": ["policy_kwargs:dict(net_arch=[256,256])"],
+        "[400, 300] networks (rl_zoo3's PyBullet default)": ["policy_kwargs:dict(net_arch=[400,300])"],
+        "train_freq 4, gradient_steps 4": ["train_freq:4", "gradient_steps:4"],
+        "2 envs (DummyVecEnv), gradient_steps 2": ["n_envs:2", "gradient_steps:2"],
+        "fused Adam (not bit for bit the same)":
+            ["policy_kwargs:dict(net_arch=[64, 64], optimizer_kwargs=dict(fused=True))"],
+    }
+    rows = {name: side_by_side(partial(sb3_vic_fps, env, steps, hyperparams), default)
+            for name, hyperparams in levers.items()}
+    alone = default(), sb3_vic_fps(env, steps, [], threads=2)
+    rows["2 torch threads (this pair ran alone, one after the other)"] = alone[1], alone[0]
     if not args.skip_sbx:
-        rows.append(("SB3 TD3 in-process, timed after warm-up, [64, 64]", direct_fps(env, steps, "sb3")))
-        rows.append(("SBX TD3 (JAX) in-process, same hyperparameters, timed after warm-up",
-                     direct_fps(env, steps, "sbx")))
-    base = rows[0][1]
-    print(f"\nTD3 on {env}, {steps} steps after 1000 random ones; env steps/s of learn (SB3's time/fps)\n")
-    print("| setup | env steps/s | vs sb3_vic.train default |")
-    print("|---|---|---|")
-    for name, fps in rows:
-        print(f"| {name} | {fps:.0f} | {fps / base:.2f} |")
+        rows["SBX TD3 (JAX), in-process after warm-up, against SB3 TD3 the same way"] = side_by_side(
+            partial(direct_fps, env, steps, "sbx"), partial(direct_fps, env, steps, "sb3"))
+    print(f"\nTD3 on {env}, {steps} steps after 1000 random ones; env steps/s of learn (SB3's time/fps). Each row ran "
+          "side by side with the reference, one torch thread each: sb3_vic.train's default config ([64, 64]).\n")
+    print("| setup | env steps/s | reference, at the same time | ratio |")
+    print("|---|---|---|---|")
+    for name, (fps, reference) in rows.items():
+        print(f"| {name} | {fps:.0f} | {reference:.0f} | {fps / reference:.2f} |")
     if args.pairs > 0:
         print_versus_zoo(env, steps, versus_zoo(env, steps, args.pairs))
 
