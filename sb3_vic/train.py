@@ -164,6 +164,20 @@ def new_model(config: dict[str, Any], env: VecEnv, device: str = "auto") -> Base
     return algo_class(config["algo"], backend)(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
 
 
+def check_hyperparams(config: dict[str, Any]) -> None:
+    """ConfigError unless ``config``'s hyperparameters build its model (on CPU, with one env):
+    an unknown key or an optimizer setting torch refuses would otherwise end in a traceback."""
+    env = make_envs(config, config["seed"], 1)
+    try:
+        new_model(config, env, device="cpu")
+    except ConfigError:
+        raise
+    except (TypeError, ValueError, RuntimeError, AssertionError) as error:
+        raise ConfigError(f"the hyperparameters do not build a {config['algo']} model: {error}") from None
+    finally:
+        env.close()
+
+
 def next_run_dir(log_folder: str | Path, algo: str, env_id: str) -> Path:
     """``<log_folder>/<algo>/<env>_<n>`` with the first ``n`` not yet taken (runs are never overwritten)."""
     name = env_id.split("/")[-1]
@@ -299,7 +313,7 @@ def main(argv: list[str] | None = None) -> None:
         else:
             config = resolve_config(args)
         gym.make(config["env_id"], **config["env_kwargs"]).close()  # fail early on bad env kwargs
-        algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
+        check_hyperparams(config)  # ... and on hyperparameters the algorithm refuses
     except (ConfigError, ValueError, TypeError) as error:
         sys.exit(f"sb3_vic.train: error: {error}")
     if args.num_threads > 0:

@@ -93,10 +93,15 @@ def run_cli(*args, cwd=ROOT):
     (["--algo", "sac", "--env", "sb3_vic/Hopper-Torque-v0"], "unknown algorithm 'sac'"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--env-kwargs", "kp:-1"], "unknown kwarg 'kp'"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-FixedGain-v0", "--env-kwargs", "kp:-1"], "kp must be finite and > 0"),
+    (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams", "foo:1"],
+     "the hyperparameters do not build a td3 model: TD3.__init__() got an unexpected keyword argument 'foo'"),
+    (["--algo", "ddpg", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams",
+      "policy_kwargs:dict(optimizer_kwargs=dict(foreach=True, fused=True))"], "cannot be `True` together"),
 ])
-def test_cli_errors_are_one_line_without_traceback(args, message):
-    result = run_cli(*args)
+def test_cli_errors_are_one_line_without_traceback(args, message, tmp_path):
+    result = run_cli(*args, "-f", str(tmp_path / "logs"))
     assert result.returncode != 0
+    assert not (tmp_path / "logs").exists()  # no run folder for a run that cannot start
     assert "Traceback" not in result.stderr
     lines = [line for line in result.stderr.splitlines() if line.strip() and "pybullet build time" not in line]
     assert len(lines) == 1 and message in lines[0], result.stderr
