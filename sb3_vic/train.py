@@ -156,24 +156,25 @@ def with_fast_implementations(kwargs: dict[str, Any]) -> dict[str, Any]:
 
 
 def new_model(config: dict[str, Any], env: VecEnv, device: str = "auto") -> BaseAlgorithm:
-    """The untrained algorithm ``config`` describes, on ``env`` (with the fast implementations on SB3)."""
+    """The untrained algorithm ``config`` describes, on ``env`` (with the fast implementations on SB3).
+
+    Hyperparameters the algorithm or torch refuses (an unknown key, ``fused`` with ``foreach``)
+    raise ConfigError with their message, not a traceback from deep inside SB3."""
     backend = config.get("backend", "sb3")
     kwargs = algo_kwargs(config["hyperparams"], env.action_space.shape[0])
     if backend == "sb3":
         kwargs = with_fast_implementations(kwargs)
-    return algo_class(config["algo"], backend)(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
+    try:
+        return algo_class(config["algo"], backend)(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
+    except (TypeError, ValueError, RuntimeError, AssertionError) as error:
+        raise ConfigError(f"the hyperparameters do not build a {config['algo']} model: {error}") from error
 
 
 def check_hyperparams(config: dict[str, Any]) -> None:
-    """ConfigError unless ``config``'s hyperparameters build its model (on CPU, with one env):
-    an unknown key or an optimizer setting torch refuses would otherwise end in a traceback."""
+    """ConfigError unless ``config``'s hyperparameters build its model (on CPU, with one env)."""
     env = make_envs(config, config["seed"], 1)
     try:
         new_model(config, env, device="cpu")
-    except ConfigError:
-        raise
-    except (TypeError, ValueError, RuntimeError, AssertionError) as error:
-        raise ConfigError(f"the hyperparameters do not build a {config['algo']} model: {error}") from None
     finally:
         env.close()
 

@@ -13,7 +13,7 @@ from stable_baselines3 import DDPG, TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_vic.policies import MlpPolicy
-from sb3_vic.train import main, with_fast_implementations
+from sb3_vic.train import main, run_config, train, with_fast_implementations
 
 ROOT = Path(__file__).resolve().parents[1]
 SHORT = ["-n", "400", "--eval-freq", "200", "--eval-episodes", "1", "--no-progress",
@@ -105,6 +105,12 @@ def test_cli_errors_are_one_line_without_traceback(args, message, tmp_path):
     assert "Traceback" not in result.stderr
     lines = [line for line in result.stderr.splitlines() if line.strip() and "pybullet build time" not in line]
     assert len(lines) == 1 and message in lines[0], result.stderr
+
+
+def test_refused_hyperparameters_raise_value_error_from_python(tmp_path):
+    config = run_config("td3", "Hopper-Torque-v0", seed=0, overrides={"foo": 1})
+    with pytest.raises(ValueError, match="unexpected keyword argument 'foo'"):
+        train(config, tmp_path, eval_freq=-1, progress_bar=False)
 
 
 def test_config_without_the_id_names_close_matches(tmp_path):
