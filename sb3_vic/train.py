@@ -17,6 +17,7 @@ import os
 import signal
 import sys
 import threading
+from contextlib import closing
 from pathlib import Path
 from typing import Any, Callable
 
@@ -230,10 +231,17 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
     Returns True when it ran to ``n_timesteps``; False when a signal stopped it, after it
     saved a checkpoint that ``resume=True`` continues from.
     """
+    n_envs = int(config["hyperparams"].get("n_envs", 1))
+    with closing(make_envs(config, config["seed"], n_envs)) as env, \
+            closing(make_envs(config, config["seed"] + 1000, 1)) as eval_env:  # closed on errors too
+        return _learn(config, run_dir, env, eval_env, eval_freq, eval_episodes, progress_bar, device, resume)
+
+
+def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv, eval_freq: int, eval_episodes: int,
+           progress_bar: bool, device: str, resume: bool) -> bool:
+    """:func:`train`'s work, on its envs."""
     hyperparams = config["hyperparams"]
-    n_envs = int(hyperparams.get("n_envs", 1))
-    env = make_envs(config, config["seed"], n_envs)
-    eval_env = make_envs(config, config["seed"] + 1000, 1)
+    n_envs = env.num_envs
     checkpoint = run_dir / CHECKPOINT
     if hyperparams.get("normalize"):
         if resume:
@@ -280,8 +288,6 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
             atomic_save(run_dir / "vecnormalize.pkl", lambda p: env.save(str(p)))
     else:
         save_checkpoint(model, run_dir)
-    env.close()
-    eval_env.close()
     return finished
 
 
