@@ -23,12 +23,11 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 import yaml
 from scipy import stats
 
-from sb3_vic import plots  # noqa: F401  (selects matplotlib's offscreen backend)
+from sb3_vic.plots import plt  # pyplot, imported after plots selects the offscreen backend
 
 RESAMPLES = 10_000
 
