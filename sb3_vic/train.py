@@ -171,15 +171,6 @@ def new_model(config: dict[str, Any], env: VecEnv, device: str = "auto") -> Base
         raise ConfigError(f"the hyperparameters do not build a {config['algo']} model: {error}") from error
 
 
-def check_hyperparams(config: dict[str, Any]) -> None:
-    """ConfigError unless ``config``'s hyperparameters build its model (on CPU, with one env)."""
-    env = make_envs(config, config["seed"], 1)
-    try:
-        new_model(config, env, device="cpu")
-    finally:
-        env.close()
-
-
 def next_run_dir(log_folder: str | Path, algo: str, env_id: str) -> Path:
     """``<log_folder>/<algo>/<env>_<n>`` with the first ``n`` not yet taken (runs are never overwritten)."""
     name = env_id.split("/")[-1]
@@ -256,6 +247,7 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
         model.load_replay_buffer(checkpoint / "replay_buffer.pkl")
     else:
         model = new_model(config, env, device)
+        run_dir.mkdir(parents=True, exist_ok=True)  # only once the model builds: no empty run folders
         (run_dir / "config.yml").write_text(yaml.safe_dump(_plain(config), sort_keys=False))
     segment = len(list(run_dir.glob("progress*.csv")))
     csv_name = "progress.csv" if segment == 0 else f"progress_{segment + 1}.csv"  # earlier segments are kept
@@ -320,16 +312,18 @@ def main(argv: list[str] | None = None) -> None:
         else:
             config = resolve_config(args)
         gym.make(config["env_id"], **config["env_kwargs"]).close()  # fail early on bad env kwargs
-        check_hyperparams(config)  # ... and on hyperparameters the algorithm refuses
+        algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
     except (ConfigError, ValueError, TypeError) as error:
         sys.exit(f"sb3_vic.train: error: {error}")
     if args.num_threads > 0:
         torch.set_num_threads(args.num_threads)
     if not args.resume:
         run_dir = next_run_dir(args.log_folder, config["algo"], config["env_id"])
-        run_dir.mkdir(parents=True)
-    finished = train(config, run_dir, args.eval_freq, args.eval_episodes, not args.no_progress, args.device,
-                     resume=bool(args.resume))
+    try:
+        finished = train(config, run_dir, args.eval_freq, args.eval_episodes, not args.no_progress, args.device,
+                         resume=bool(args.resume))
+    except ConfigError as error:  # hyperparameters the algorithm refuses, raised before anything is written
+        sys.exit(f"sb3_vic.train: error: {error}")
     if not finished:
         sys.exit(f"interrupted; checkpoint saved in {run_dir / CHECKPOINT}; continue with: "
                  f"python -m sb3_vic.train --resume {run_dir}")
