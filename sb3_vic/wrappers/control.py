@@ -64,7 +64,7 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
 
     def joint_targets(self, a: Sequence[float]) -> list[float]:
         """Desired joint positions (rad) spanning the joint ranges for ``a`` in ``[-1, 1]^n``."""
-        return [low + 0.5 * (v + 1.0) * span for (low, span), v in zip(self._targets, a)]
+        return _spanning(self._targets, a)
 
     def target_action(self, q_des: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`joint_targets`, clipped to ``[-1, 1]``."""
@@ -173,7 +173,7 @@ class VariableGainPD(ImpedanceAction):
         """Stiffness (Nm/rad) for gain actions ``a`` in ``[-1, 1]^n``."""
         if self.scale == "log":
             return [low * ratio ** (0.5 * (v + 1.0)) for (low, ratio), v in zip(self._gains, a)]
-        return [low + 0.5 * (v + 1.0) * span for (low, span), v in zip(self._gains, a)]
+        return _spanning(self._gains, a)
 
     def stiffness_action(self, kp: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
@@ -189,6 +189,11 @@ class VariableGainPD(ImpedanceAction):
         kp = self.stiffness(a[n:])
         kd = [d * math.sqrt(k) for d, k in zip(self._damping, kp)]
         return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": kd, "tau_ff": self._zeros}
+
+
+def _spanning(ranges: Sequence[tuple[float, float]], a: Sequence[float]) -> list[float]:
+    """``low + (v + 1) / 2 * span`` for each ``(low, span)`` of ``ranges`` and ``v`` of ``a`` in ``[-1, 1]``."""
+    return [low + 0.5 * (v + 1.0) * span for (low, span), v in zip(ranges, a)]
 
 
 def _per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
