@@ -1,10 +1,12 @@
-"""Registered ids, the checkers of gymnasium and SB3, and determinism."""
+"""Registered ids, the checkers of gymnasium and SB3, determinism, and physics servers freed."""
 
+import gc
 import subprocess
 import sys
 
 import gymnasium as gym
 import numpy as np
+import pybullet as p
 import pytest
 from conftest import rollout
 from gymnasium.utils.env_checker import check_env as gymnasium_check_env
@@ -58,6 +60,20 @@ def test_make_with_module_prefix_needs_no_prior_import():
             "print(env.action_space.shape)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip().endswith("(4,)")
+
+
+def test_an_env_dropped_without_close_frees_its_physics_server():
+    """Each PyBullet server holds about 30 MB: a loop of ``gym.make(id).action_space`` used to run out of memory."""
+    env = gym.make("sb3_vic/KukaCircle-Torque-v0")
+    env.reset(seed=0)
+    client = env.unwrapped._client
+    assert p.isConnected(client)
+    del env
+    gc.collect()
+    assert not p.isConnected(client)
+    closed = gym.make("sb3_vic/Hopper-Torque-v0")
+    closed.close()
+    del closed  # closing twice (close, then garbage collection) is fine
 
 
 @pytest.mark.parametrize("env_id", sb3_vic.registered_ids())

@@ -241,6 +241,15 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             p.disconnect(self._client)
         self._client = None
 
+    def __del__(self) -> None:
+        # An env dropped without close() would keep its PyBullet server (about 30 MB) until the
+        # process ends: a loop of ``gym.make(id).action_space`` ran out of memory. At interpreter
+        # exit the module may already be torn down; the server then goes with the process.
+        try:
+            self.close()
+        except (AttributeError, TypeError, p.error):
+            pass
+
 
 def impedance_law(
     held: Sequence[tuple[float, float, float, float, float]],
