@@ -1,8 +1,10 @@
 """Env throughput, measured side by side in one run: ``python benchmarks/throughput.py``.
 
 (a) each env and parametrisation against a bare PyBullet loop that steps the same URDF with
-    the same law, command sequence and decimation (the limit), and against that loop plus the
-    env's per-physics-step sensing (the hopper's contact query, which its reward needs);
+    the same law, command sequence and decimation (the limit); the table also times two
+    supersets of that loop, to show what the task itself costs: "bare + sensing" adds the env's
+    per-physics-step hook (the hopper's contact query, which its reward needs), and "bare +
+    task" also reads the state and computes the observation, reward and info once per env step;
 (b) the wrapped env (``gym.make``: parametrisation, checker, order enforcing) against the
     unwrapped env fed the same commands;
 (c) peers, as simulated seconds per wall second: pybullet_envs_gymnasium's HopperBulletEnv-v0
@@ -28,15 +30,21 @@ import sb3_vic  # noqa: F401
 from sb3_vic.envs import HopperEnv, KukaCircleEnv
 from sb3_vic.envs.base import COMMAND_KEYS, impedance_law
 
+LEVELS = ("bare", "sensing", "task")
+
 
 def bare_loop(robot: HopperEnv | KukaCircleEnv, commands: list[dict[str, np.ndarray]],
-              sensing: bool = False) -> Callable[[], None]:
+              level: str = "bare") -> Callable[[], None]:
     """The limit: the robot's own world stepped with only the law (gravity compensation on the
     arm), the commands converted to the law's per-joint tuples beforehand, and a reset at the
     same steps as the env's (every ``max_episode_steps``), so both loops do the same resets.
 
-    With ``sensing``, it also runs the env's per-physics-step hook (the hopper's contact query
-    for its peak-force penalty; nothing on the arm)."""
+    ``level`` ``"sensing"`` also runs the env's per-physics-step hook (the hopper's contact query
+    for its peak-force penalty; nothing on the arm). ``"task"`` also does, once per env step, the
+    work that the task defines: the hook before the physics (the hopper's moving ground), and
+    after it the state read, the observation, the reward terms and the info. The held command
+    stays the reset's (nothing is validated), so that info reports zero gains."""
+    sensing, task = level in ("sensing", "task"), level == "task"
     cid, body, joints = robot._client, robot.robot, robot.joint_ids
     decimation, episode = robot.decimation, robot.max_episode_steps
     v_max = math.inf if robot.max_joint_velocity is None else robot.max_joint_velocity
@@ -54,6 +62,8 @@ def bare_loop(robot: HopperEnv | KukaCircleEnv, commands: list[dict[str, np.ndar
     def run() -> None:
         robot.reset(seed=0)
         for step, command in enumerate(held, start=1):
+            if task:
+                robot._before_env_step()
             for _ in range(decimation):
                 states = p.getJointStates(body, joints, physicsClientId=cid)
                 q = [s[0] for s in states]
@@ -62,6 +72,11 @@ def bare_loop(robot: HopperEnv | KukaCircleEnv, commands: list[dict[str, np.ndar
                 p.stepSimulation(physicsClientId=cid)
                 if sensing:
                     robot._after_physics_step(tau)
+            if task:
+                robot._tau = tau
+                robot._step_count += 1
+                robot._read_state()
+                robot._observe(), robot._reward_terms(), robot._info()
             if step % episode == 0:
                 robot.reset()
     return run
@@ -107,8 +122,8 @@ def main() -> None:
             unwrapped = gym.make(env_id).unwrapped
             loops[f"{env_id} wrapped"] = env_loop(wrapped, actions)
             loops[f"{env_id} unwrapped"] = env_loop(unwrapped, commands)
-            loops[f"{env_id} bare"] = bare_loop(gym.make(env_id).unwrapped, commands)
-            loops[f"{env_id} sensing"] = bare_loop(gym.make(env_id).unwrapped, commands, sensing=True)
+            for level in LEVELS:
+                loops[f"{env_id} {level}"] = bare_loop(gym.make(env_id).unwrapped, commands, level)
             info[env_id] = unwrapped
     peers = {}
     try:
@@ -131,13 +146,14 @@ def main() -> None:
 
     rate = best_rate(loops, args.steps, args.repeats)
     print(f"\n(a, b) env steps/s, best of {args.repeats} rounds of {args.steps} random-action steps\n")
-    print("| env id | bare loop | bare + sensing | unwrapped | wrapped | wrapped / bare (goal >= 0.85) "
-          "| wrapped / (bare + sensing) | wrapper overhead (goal <= 5%) |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| env id | bare loop | bare + sensing | bare + task | unwrapped | wrapped "
+          "| wrapped / bare (goal >= 0.85) | (bare + task) / bare | wrapped / (bare + task) "
+          "| wrapper overhead (goal <= 5%) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for env_id in info:
-        bare, sensing, raw, wrapped = (rate[f"{env_id} {kind}"] for kind in ("bare", "sensing", "unwrapped", "wrapped"))
-        print(f"| {env_id} | {bare:.0f} | {sensing:.0f} | {raw:.0f} | {wrapped:.0f} | {wrapped / bare:.2f} | "
-              f"{wrapped / sensing:.2f} | {100 * (1 - wrapped / raw):.1f}% |")
+        bare, sensing, task, raw, wrapped = (rate[f"{env_id} {kind}"] for kind in (*LEVELS, "unwrapped", "wrapped"))
+        print(f"| {env_id} | {bare:.0f} | {sensing:.0f} | {task:.0f} | {raw:.0f} | {wrapped:.0f} | "
+              f"{wrapped / bare:.2f} | {task / bare:.2f} | {wrapped / task:.2f} | {100 * (1 - wrapped / raw):.1f}% |")
     print("\n(c) simulated seconds per wall second (random actions)\n")
     print("| env | physics rate (Hz) | env step (s) | env steps/s | simulated s / wall s |")
     print("|---|---|---|---|---|")
