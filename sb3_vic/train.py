@@ -40,6 +40,12 @@ from sb3_vic.config import ALGOS, ConfigError, entry_for, load_config, packaged_
 from sb3_vic.policies import MlpPolicy
 
 BACKENDS = ("sb3", "sbx")
+CHECKPOINT = "checkpoint"  # a run's sub-folder for an interrupted training
+NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
+
+
+class RunFolderTaken(FileExistsError):
+    """The run folder already holds a run (its ``config.yml``): runs are never overwritten."""
 
 
 def algo_class(algo: str, backend: str = "sb3") -> type[BaseAlgorithm]:
@@ -51,9 +57,6 @@ def algo_class(algo: str, backend: str = "sb3") -> type[BaseAlgorithm]:
             raise ConfigError('--backend sbx needs SBX and JAX: pip install "sb3_vic[sbx]"') from None
         return {"ddpg": sbx.DDPG, "td3": sbx.TD3}[algo]
     return {"ddpg": DDPG, "td3": TD3}[algo]
-
-CHECKPOINT = "checkpoint"  # a run's sub-folder for an interrupted training
-NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -220,7 +223,8 @@ def train(config: dict[str, Any], run_dir: Path, eval_freq: int = 10000, eval_ep
     """Run (or, with ``resume``, continue) the training ``config`` describes in ``run_dir``.
 
     Returns True when it ran to ``n_timesteps``; False when a signal stopped it, after it
-    saved a checkpoint that ``resume=True`` continues from.
+    saved a checkpoint that ``resume=True`` continues from. A new run raises
+    :class:`RunFolderTaken`, before writing anything, if ``run_dir`` already holds a run.
     """
     n_envs = int(config["hyperparams"].get("n_envs", 1))
     with closing(make_envs(config, config["seed"], n_envs)) as env, \
@@ -248,7 +252,11 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
     else:
         model = new_model(config, env, device)
         run_dir.mkdir(parents=True, exist_ok=True)  # only once the model builds: no empty run folders
-        (run_dir / "config.yml").write_text(yaml.safe_dump(_plain(config), sort_keys=False))
+        try:  # created exclusively: it claims the folder before anything else is written there
+            with open(run_dir / "config.yml", "x") as file:
+                file.write(yaml.safe_dump(_plain(config), sort_keys=False))
+        except FileExistsError:
+            raise RunFolderTaken(f"{run_dir} already holds a run (its config.yml); runs are not overwritten") from None
     segment = len(list(run_dir.glob("progress*.csv")))
     csv_name = "progress.csv" if segment == 0 else f"progress_{segment + 1}.csv"  # earlier segments are kept
     model.set_logger(Logger(str(run_dir), [CSVOutputFormat(str(run_dir / csv_name)),
@@ -317,13 +325,17 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(f"sb3_vic.train: error: {error}")
     if args.num_threads > 0:
         torch.set_num_threads(args.num_threads)
-    if not args.resume:
-        run_dir = next_run_dir(args.log_folder, config["algo"], config["env_id"])
-    try:
-        finished = train(config, run_dir, args.eval_freq, args.eval_episodes, not args.no_progress, args.device,
-                         resume=bool(args.resume))
-    except ConfigError as error:  # hyperparameters the algorithm refuses, raised before anything is written
-        sys.exit(f"sb3_vic.train: error: {error}")
+    while True:
+        if not args.resume:
+            run_dir = next_run_dir(args.log_folder, config["algo"], config["env_id"])
+        try:
+            finished = train(config, run_dir, args.eval_freq, args.eval_episodes, not args.no_progress, args.device,
+                             resume=bool(args.resume))
+            break
+        except RunFolderTaken:  # a run started at the same moment claimed this folder first: take the next
+            continue
+        except ConfigError as error:  # hyperparameters the algorithm refuses, raised before anything is written
+            sys.exit(f"sb3_vic.train: error: {error}")
     if not finished:
         sys.exit(f"interrupted; checkpoint saved in {run_dir / CHECKPOINT}; continue with: "
                  f"python -m sb3_vic.train --resume {run_dir}")

@@ -13,7 +13,7 @@ from stable_baselines3 import DDPG, TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_vic.policies import MlpPolicy
-from sb3_vic.train import main, run_config, train, with_fast_implementations
+from sb3_vic.train import RunFolderTaken, main, run_config, train, with_fast_implementations
 
 ROOT = Path(__file__).resolve().parents[1]
 SHORT = ["-n", "400", "--eval-freq", "200", "--eval-episodes", "1", "--no-progress",
@@ -50,6 +50,30 @@ def test_runs_are_never_overwritten_and_models_load(tmp_path):
     assert model.action_space.shape == (2,)
     assert isinstance(model.policy, MlpPolicy)
     assert model.actor.optimizer.defaults["foreach"] and model.critic.optimizer.defaults["foreach"]
+
+
+def test_runs_started_at_once_get_a_folder_each(tmp_path):
+    """Two CLI runs started together both pick ``_1`` and build their models; the first to write
+    its config.yml keeps the folder and the other moves on to ``_2`` (it used to write into ``_1`` too)."""
+    command = [sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env", "Hopper-Torque-v0", "-f", str(tmp_path),
+               *SHORT, "--eval-freq", "-1"]
+    runs = [subprocess.Popen([*command, "--seed", str(seed)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True) for seed in (1, 2)]
+    assert all(run.wait(timeout=120) == 0 for run in runs), [run.stderr.read() for run in runs]
+    folders = sorted((tmp_path / "td3").iterdir())
+    assert [f.name for f in folders] == ["Hopper-Torque-v0_1", "Hopper-Torque-v0_2"]
+    assert sorted(yaml.safe_load((f / "config.yml").read_text())["seed"] for f in folders) == [1, 2]
+    for folder in folders:
+        assert len(list(folder.glob("events.out.tfevents.*"))) == 1 and (folder / "final_model.zip").is_file()
+
+
+def test_train_refuses_a_folder_that_holds_a_run_and_leaves_it_as_it_was(tmp_path):
+    (tmp_path / "config.yml").write_text("a run's config\n")
+    config = run_config("td3", "Hopper-Torque-v0", seed=0, overrides={"n_timesteps": 200})
+    with pytest.raises(RunFolderTaken, match="already holds a run"):
+        train(config, tmp_path, eval_freq=-1, progress_bar=False)
+    assert [p.name for p in tmp_path.iterdir()] == ["config.yml"]
+    assert (tmp_path / "config.yml").read_text() == "a run's config\n"
 
 
 def test_fast_implementations_are_the_default_unless_the_config_chooses():
