@@ -30,6 +30,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 from sb3_vic import plots
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.evaluation import Episode, episode_metrics, rollout
+from sb3_vic.registration import TASKS, variant_of
 from sb3_vic.train import algo_class, resolve_env_id
 
 
@@ -44,6 +45,8 @@ def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
     if env_id is None and "env_id" not in config:
         raise ConfigError(f"no config.yml beside {model_path}: pass --env")
     env_id = resolve_env_id(env_id or config["env_id"])
+    if "env_id" in config:
+        _check_same_robot_and_control(model_path, resolve_env_id(config["env_id"]), env_id)
     kwargs = {**config.get("env_kwargs", {}), **env_kwargs}
     model = algo_class(config.get("algo", "td3"), config.get("backend", "sb3")).load(model_path, device="cpu")
     normalizer = None
@@ -53,6 +56,20 @@ def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
         normalizer = VecNormalize.load(str(stats), DummyVecEnv([lambda: gym.make(env_id, **kwargs)]))
         normalizer.training = False
     return model, env_id, kwargs, normalizer
+
+
+def _check_same_robot_and_control(model_path: Path, trained_on: str, env_id: str) -> None:
+    """ConfigError unless ``env_id`` has the robot and parametrisation of ``trained_on``.
+
+    Other tasks of the same robot (another uncertainty, the tracking reward) are fine: testing a
+    policy under conditions it was not trained on is the point of the paper's robustness tests.
+    A policy of another parametrisation has matching shapes but means something else (torques
+    read as targets), so SB3 would run it without complaint."""
+    (task, control, _), (other_task, other_control, _) = variant_of(trained_on), variant_of(env_id)
+    if TASKS[task].env_class is not TASKS[other_task].env_class or control != other_control:
+        raise ConfigError(f"{model_path} was trained on {trained_on} ({control} control of the "
+                          f"{TASKS[task].env_class.__name__}); {env_id} is {other_control} control of the "
+                          f"{TASKS[other_task].env_class.__name__}: pick an id with the same robot and control")
 
 
 def evaluate_model(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any], seeds: list[int],

@@ -127,6 +127,11 @@ def registered_ids() -> list[str]:
     return [env_id(*variant) for variant in _variants()]
 
 
+def variant_of(id_: str) -> tuple[str, str, bool]:
+    """``(task, control, tracking)`` of a registered id; KeyError for any other id."""
+    return {env_id(*variant): variant for variant in _variants()}[id_]
+
+
 def register_envs() -> None:
     """Register every id (idempotent)."""
     for name, control, tracking in _variants():

@@ -109,3 +109,16 @@ def test_training_writes_figures_and_histograms_to_tensorboard(runs):
 def test_missing_model_is_a_one_line_error(tmp_path):
     with pytest.raises(SystemExit, match="no model file at"):
         evaluate(["--model", str(tmp_path / "nope.zip")])
+
+
+def test_another_robot_or_control_is_refused_but_another_task_of_the_same_is_not(runs, tmp_path):
+    """A torque-sized action read as targets has the right shape, so SB3 alone would run it."""
+    model = str(runs["hopper"] / "final_model.zip")
+    for env_id, what in (("sb3_vic/Hopper-FixedGain-v0", "is FixedGain control of the HopperEnv"),
+                         ("sb3_vic/KukaCircle-VariableGain-v0", "is VariableGain control of the KukaCircleEnv")):
+        with pytest.raises(SystemExit, match=f"trained on sb3_vic/Hopper-VariableGain-v0 .*{what}"):
+            evaluate(["--model", model, "--env", env_id, "--episodes", "1", "--out", str(tmp_path)])
+    arm = str(runs["arm"] / "best_model.zip")  # trained with a random table height, tested on the fixed one
+    evaluate(["--model", arm, "--env", "sb3_vic/KukaCircle-VariableGain-v0", "--episodes", "1", "--out", str(tmp_path)])
+    assert json.loads((tmp_path / "metrics.json").read_text())["KukaCircleHeight-VariableGain-v0_1"]["env_id"] == \
+        "sb3_vic/KukaCircle-VariableGain-v0"
