@@ -12,7 +12,8 @@ A sweep config is YAML::
     arms:
       - env: sb3_vic/Hopper-Torque-v0
       - env: sb3_vic/Hopper-FixedGain-v0
-        env_kwargs: {kp: [1.0, 3.0, 5.0, 10.0]}   # a list is a grid axis
+        env_kwargs: {kp: [1.0, 3.0, 5.0, 10.0]}   # a list is a grid axis; a per-joint value is
+                                                  # one point of it: kp: [[300, 300, 150, ...]]
         seeds: [0, 1, 2]                          # optional, per arm
         hyperparams: {noise_std: 0.2}             # optional, per arm
 
@@ -20,8 +21,9 @@ The grid is algo x arms x env kwargs x seeds; each trial is one :func:`sb3_vic.t
 run, in ``<out>/trials/<trial>/attempt_<n>/``. Trials run in parallel as Ray tasks, one CPU
 (and one torch thread) each by default; ``--address`` joins an existing cluster. A trial that
 raises is recorded with its error and retried once; the others go on. A finished trial has a
-``result.json``: running the sweep again skips it (resume) and never overwrites it. Ctrl-C
-cancels the running trials and keeps every finished one.
+``result.json``: running the sweep again skips it (resume) and never overwrites it, and refuses
+to go on if it finished with another config than the one now asked for. Ctrl-C cancels the
+running trials and keeps every finished one.
 """
 
 from __future__ import annotations
@@ -134,6 +136,34 @@ def run_trial(trial: Trial, config: dict[str, Any], folder: Path, attempt: int, 
     return result
 
 
+TRIAL_KEYS = ("algo", "backend", "env_id", "seed", "env_kwargs", "hyperparams")
+
+
+def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
+    """ConfigError if the finished trial in ``folder`` ran with another config than ``config``.
+
+    A trial's folder name holds only its arm and seed, so without this check a resumed sweep
+    with, say, another ``n_timesteps`` would skip the old trials and mix them into the new one."""
+    from sb3_vic.train import config_yaml
+
+    record = json.loads((folder / RESULT).read_text())
+    saved_path = folder / record["run_dir"] / "config.yml"
+    if not saved_path.is_file():  # not written by sb3_vic.train: nothing to compare with
+        return
+    saved, wanted = yaml.safe_load(saved_path.read_text()), yaml.safe_load(config_yaml(config))
+    changes = []
+    for key in TRIAL_KEYS:
+        then, now = saved.get(key), wanted[key]
+        if isinstance(then, dict) and isinstance(now, dict):
+            changes += [f"{key}.{k}: {then.get(k)!r} then, {now.get(k)!r} now"
+                        for k in sorted(then.keys() | now.keys(), key=str) if then.get(k) != now.get(k)]
+        elif then != now:
+            changes.append(f"{key}: {then!r} then, {now!r} now")
+    if changes:
+        raise ConfigError(f"trial {folder.name} finished with another config ({'; '.join(changes)}): "
+                          "give the sweep another out folder, or restore the config it ran with")
+
+
 def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial: float = 1.0,
               max_workers: int | None = None, retries: int = 1) -> dict[str, int]:
     """Run every unfinished trial on Ray; returns the counts of done, skipped and failed trials."""
@@ -142,9 +172,12 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     out = Path(sweep["out"])
     trials = expand(sweep)
     configs = {t.name: trial_config(t, sweep) for t in trials}  # fail before starting anything
+    pending = [t for t in trials if not (out / "trials" / t.name / RESULT).exists()]
+    for trial in trials:
+        if trial not in pending:
+            check_unchanged(out / "trials" / trial.name, configs[trial.name])
     (out / "trials").mkdir(parents=True, exist_ok=True)
     (out / "sweep.yml").write_text(yaml.safe_dump(sweep, sort_keys=False))
-    pending = [t for t in trials if not (out / "trials" / t.name / RESULT).exists()]
     counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0, "running": 0}
     if not pending:
         return counts

@@ -254,7 +254,7 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
         run_dir.mkdir(parents=True, exist_ok=True)  # only once the model builds: no empty run folders
         try:  # created exclusively: it claims the folder before anything else is written there
             with open(run_dir / "config.yml", "x") as file:
-                file.write(yaml.safe_dump(_plain(config), sort_keys=False))
+                file.write(config_yaml(config))
         except FileExistsError:
             raise RunFolderTaken(f"{run_dir} already holds a run (its config.yml); runs are not overwritten") from None
     segment = len(list(run_dir.glob("progress*.csv")))
@@ -298,6 +298,11 @@ def _restore_evaluations(callback: EvalCallback, path: Path) -> None:
     callback.evaluations_results = saved["results"].tolist()
     callback.evaluations_length = saved["ep_lengths"].tolist()
     callback.best_mean_reward = float(np.max(np.mean(saved["results"], axis=1)))
+
+
+def config_yaml(config: dict[str, Any]) -> str:
+    """``config`` as the YAML of a run's ``config.yml``."""
+    return yaml.safe_dump(_plain(config), sort_keys=False)
 
 
 def _plain(value: Any) -> Any:

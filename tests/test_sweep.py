@@ -50,6 +50,19 @@ def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
     assert not list((tmp_path / "sweep" / "trials").glob("*/attempt_2"))
 
 
+def test_resume_with_another_config_is_refused_and_changes_nothing(tmp_path):
+    """A trial's folder holds only its arm and seed: a changed budget must not reuse old results."""
+    sweep = sweep_config(tmp_path, [5.0])
+    assert run_sweep(sweep, max_workers=1)["done"] == 1
+    before = {p: p.read_bytes() for p in (tmp_path / "sweep").rglob("*") if p.is_file()}
+    longer = {**sweep, "n_timesteps": 600}
+    with pytest.raises(ValueError, match="hyperparams.n_timesteps: 300 then, 600 now"):
+        run_sweep(longer, max_workers=1)
+    assert {p: p.read_bytes() for p in (tmp_path / "sweep").rglob("*") if p.is_file()} == before
+    grown = {**sweep, "seeds": [0, 1]}  # more seeds of the same config: the finished one is kept
+    assert run_sweep(grown, max_workers=1) == {"total": 2, "skipped": 1, "done": 1, "failed": 0, "running": 0}
+
+
 def test_a_crashing_trial_is_recorded_retried_once_and_the_others_finish(tmp_path):
     counts = run_sweep(sweep_config(tmp_path, [-1.0, 5.0]), max_workers=2)
     assert counts["done"] == 1 and counts["failed"] == 1
