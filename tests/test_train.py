@@ -117,6 +117,8 @@ def run_cli(*args, cwd=ROOT):
     (["--algo", "sac", "--env", "sb3_vic/Hopper-Torque-v0"], "unknown algorithm 'sac'"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--env-kwargs", "kp:-1"], "unknown kwarg 'kp'"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-FixedGain-v0", "--env-kwargs", "kp:-1"], "kp must be finite and > 0"),
+    (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--device", "banana"],
+     "--device banana: Expected one of cpu, cuda"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams", "foo:1"],
      "the hyperparameters do not build a td3 model: TD3.__init__() got an unexpected keyword argument 'foo'"),
     (["--algo", "ddpg", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams",
