@@ -15,6 +15,7 @@ from stable_baselines3 import TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_vic.config import ConfigError, entry_for, load_config, parse_value
+from sb3_vic.envs import HopperEnv, KukaCircleEnv
 from sb3_vic.train import main
 
 FAST = ["--eval-freq", "-1", "--no-progress", "--hyperparams", "learning_starts:100", "batch_size:32",
@@ -57,6 +58,17 @@ def test_bad_commands_raise_value_error(command, match):
     env.reset(seed=0)
     with pytest.raises(ValueError, match=match):
         env.step(command)
+
+
+@pytest.mark.parametrize("env_class", [HopperEnv, KukaCircleEnv])
+def test_step_before_reset_is_refused(env_class):
+    """Without reset the world is as loaded (the hopper's leg inside the ground): no silent step."""
+    env = env_class()
+    zero = np.zeros(env.n_joints)
+    with pytest.raises(RuntimeError, match=r"call reset\(\) before step\(\)"):
+        env.step({"q_des": zero, "kp": zero, "kd": zero, "tau_ff": zero})
+    env.reset(seed=0)
+    env.step({"q_des": zero, "kp": zero, "kd": zero, "tau_ff": zero})
 
 
 @pytest.mark.parametrize("kp_range", [(10.0, 0.5), (0.0, 10.0), (-1.0, 10.0), (5.0, 5.0)])

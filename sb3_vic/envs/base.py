@@ -109,6 +109,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self._tau_max_list = self.tau_max.tolist()
         self._no_feedforward = [0.0] * n
         self._step_count = 0
+        self._has_reset = False  # the world is only set up by reset(), as gymnasium's API requires
         self._hold_zero_command()
 
     # --- subclass interface -------------------------------------------------------------
@@ -190,9 +191,12 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self._hold_zero_command()
         self._reset_world()
         self._read_state()
+        self._has_reset = True
         return self._observe(), self._info()
 
     def step(self, action: dict[str, np.ndarray]):
+        if not self._has_reset:
+            raise RuntimeError(f"call reset() before step(): {type(self).__name__} sets up its world in reset")
         self._hold_command(action)
         self._before_env_step()
         cid, body, joints, held, v_max = self._client, self.robot, self.joint_ids, self._held, self._speed_limit
