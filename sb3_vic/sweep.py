@@ -85,7 +85,18 @@ def load_sweep(path: Path) -> dict[str, Any]:
             raise ConfigError(f"{path} lacks {key!r}")
     if not isinstance(sweep["arms"], list) or not all(isinstance(a, dict) and "env" in a for a in sweep["arms"]):
         raise ConfigError(f"{path}: arms must be a list of mappings, each with an env")
+    for where, seeds in [("seeds", sweep["seeds"])] + [(f"arm {a['env']}: seeds", a["seeds"])
+                                                       for a in sweep["arms"] if "seeds" in a]:
+        if not isinstance(seeds, list) or not seeds or not all(_is_int(s) for s in seeds):
+            raise ConfigError(f"{path}: {where} must be a non-empty list of integers, got {seeds!r}")
+    for key, minimum in (("eval_freq", -1), ("eval_episodes", 1)):
+        if key in sweep and not (_is_int(sweep[key]) and sweep[key] >= minimum):
+            raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {sweep[key]!r}")
     return sweep
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
 
 
 def expand(sweep: dict[str, Any]) -> list[Trial]:

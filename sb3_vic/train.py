@@ -317,7 +317,10 @@ def _plain(value: Any) -> Any:
 
 
 def main(argv: list[str] | None = None) -> None:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.eval_episodes < 1:
+        parser.error(f"--eval-episodes must be >= 1, got {args.eval_episodes} (--eval-freq -1 turns evaluation off)")
     try:
         if args.resume:
             run_dir = Path(args.resume)

@@ -80,6 +80,19 @@ def test_load_sweep_names_what_is_missing(tmp_path):
         load_sweep(path)
 
 
+@pytest.mark.parametrize("extra, match", [
+    ("seeds: [0, a]", "seeds must be a non-empty list of integers, got \\[0, 'a'\\]"),
+    ("seeds: []", "seeds must be a non-empty list of integers"),
+    ("seeds: [0]\neval_episodes: 0", "eval_episodes must be an integer >= 1, got 0"),
+    ("seeds: [0]\neval_freq: 1.5", "eval_freq must be an integer >= -1, got 1.5"),
+])
+def test_load_sweep_names_a_malformed_entry(tmp_path, extra, match):
+    path = tmp_path / "s.yml"
+    path.write_text(f"out: x\nn_timesteps: 100\narms: [{{env: sb3_vic/Hopper-Torque-v0}}]\n{extra}\n")
+    with pytest.raises(ValueError, match=match):
+        load_sweep(path)
+
+
 def fixture_sweep(tmp_path, finals_by_arm):
     """A sweep folder written by hand: each trial's evaluations end at its final score."""
     root = tmp_path / "fixture"

@@ -133,6 +133,13 @@ def test_cli_errors_are_one_line_without_traceback(args, message, tmp_path):
     assert len(lines) == 1 and message in lines[0], result.stderr
 
 
+def test_zero_evaluation_episodes_are_refused(tmp_path):
+    """They gave NaN evaluations and numpy warnings, silently."""
+    result = run_cli("--algo", "td3", "--env", "Hopper-Torque-v0", "--eval-episodes", "0", "-f", str(tmp_path))
+    assert result.returncode == 2 and "--eval-episodes must be >= 1, got 0" in result.stderr
+    assert not any(tmp_path.iterdir())
+
+
 def test_refused_hyperparameters_raise_value_error_from_python(tmp_path):
     config = run_config("td3", "Hopper-Torque-v0", seed=0, overrides={"foo": 1})
     with pytest.raises(ValueError, match="unexpected keyword argument 'foo'"):
