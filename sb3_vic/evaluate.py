@@ -37,16 +37,8 @@ from sb3_vic.train import algo_class, resolve_env_id
 def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
                 ) -> tuple[BaseAlgorithm, str, dict[str, Any], VecNormalize | None]:
     """The model, its env id and kwargs (from the run's config.yml unless given), and its VecNormalize."""
-    if not model_path.is_file():
-        raise ConfigError(f"no model file at {model_path}")
-    config_path = next((p / "config.yml" for p in (model_path.parent, model_path.parent.parent)
-                        if (p / "config.yml").is_file()), None)
-    config = yaml.safe_load(config_path.read_text()) if config_path else {}
-    if env_id is None and "env_id" not in config:
-        raise ConfigError(f"no config.yml beside {model_path}: pass --env")
-    env_id = resolve_env_id(env_id or config["env_id"])
-    if "env_id" in config:
-        _check_same_robot_and_control(model_path, resolve_env_id(config["env_id"]), env_id)
+    config = run_config_of(model_path)
+    env_id = evaluation_env_id(model_path, env_id)
     kwargs = {**config.get("env_kwargs", {}), **env_kwargs}
     model = algo_class(config.get("algo", "td3"), config.get("backend", "sb3")).load(model_path, device="cpu")
     normalizer = None
@@ -56,6 +48,26 @@ def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
         normalizer = VecNormalize.load(str(stats), DummyVecEnv([lambda: gym.make(env_id, **kwargs)]))
         normalizer.training = False
     return model, env_id, kwargs, normalizer
+
+
+def run_config_of(model_path: Path) -> dict[str, Any]:
+    """The ``config.yml`` of the run that saved ``model_path`` (beside it or one folder up), or {}."""
+    if not model_path.is_file():
+        raise ConfigError(f"no model file at {model_path}")
+    config_path = next((p / "config.yml" for p in (model_path.parent, model_path.parent.parent)
+                        if (p / "config.yml").is_file()), None)
+    return yaml.safe_load(config_path.read_text()) if config_path else {}
+
+
+def evaluation_env_id(model_path: Path, env_id: str | None) -> str:
+    """The id to evaluate ``model_path`` on: ``env_id``, checked against the run's, or the run's."""
+    config = run_config_of(model_path)
+    if env_id is None and "env_id" not in config:
+        raise ConfigError(f"no config.yml beside {model_path}: pass --env")
+    env_id = resolve_env_id(env_id or config["env_id"])
+    if "env_id" in config:
+        _check_same_robot_and_control(model_path, resolve_env_id(config["env_id"]), env_id)
+    return env_id
 
 
 def _check_same_robot_and_control(model_path: Path, trained_on: str, env_id: str) -> None:
@@ -116,6 +128,9 @@ def main(argv: list[str] | None = None) -> None:
     try:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
         paths = [args.model, *args.compare]
+        robots = {TASKS[variant_of(evaluation_env_id(path, args.env))[0]].env_class.__name__ for path in paths}
+        if len(robots) > 1:
+            raise ConfigError(f"--compare needs models of one robot, got {', '.join(sorted(robots))}")
         results = {name: evaluate_model(path, args.env, env_kwargs, seeds, video=args.video and i == 0)
                    for i, (name, path) in enumerate(zip(labels(paths), paths))}
     except (ConfigError, ValueError, TypeError) as error:
@@ -126,11 +141,12 @@ def main(argv: list[str] | None = None) -> None:
     rows = {name: [episode_metrics(e) for e in episodes] for name, (_, episodes) in results.items()}
     summaries = {name: summary(episode_rows) for name, episode_rows in rows.items()}
     table = Table(title=f"{args.episodes} deterministic episodes, seeds {seeds[0]}-{seeds[-1]} (means)")
-    keys = list(next(iter(summaries.values())))
+    keys = list(dict.fromkeys(k for values in summaries.values() for k in values))  # e.g. term/tracking in some
     for column in ["model", "env", *keys]:
         table.add_column(column, justify="left" if column in ("model", "env") else "right")
     for name, values in summaries.items():
-        table.add_row(name, results[name][0].split("/")[-1], *(f"{values[k]:.3f}" for k in keys))
+        table.add_row(name, results[name][0].split("/")[-1], *(f"{values[k]:.3f}" if k in values else "–"
+                                                               for k in keys))
     Console(width=250).print(table)
 
     metrics = {name: {"env_id": env_id, "seeds": seeds, "mean": summaries[name],

@@ -122,3 +122,17 @@ def test_another_robot_or_control_is_refused_but_another_task_of_the_same_is_not
     evaluate(["--model", arm, "--env", "sb3_vic/KukaCircle-VariableGain-v0", "--episodes", "1", "--out", str(tmp_path)])
     assert json.loads((tmp_path / "metrics.json").read_text())["KukaCircleHeight-VariableGain-v0_1"]["env_id"] == \
         "sb3_vic/KukaCircle-VariableGain-v0"
+
+
+def test_compare_of_ids_with_different_terms_and_of_two_robots(runs, tmp_path, capsys):
+    train(["--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-Tracking-v0", "-f", str(tmp_path), *TINY,
+           "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.5"])
+    tracked = tmp_path / "td3" / "Hopper-VariableGain-Tracking-v0_1" / "final_model.zip"
+    evaluate(["--model", str(runs["hopper"] / "final_model.zip"), "--compare", str(tracked), "--episodes", "1",
+              "--out", str(tmp_path / "cmp")])
+    metrics = json.loads((tmp_path / "cmp" / "metrics.json").read_text())
+    assert "term/tracking" in metrics["Hopper-VariableGain-Tracking-v0_1"]["mean"]
+    assert "term/tracking" not in metrics["Hopper-VariableGain-v0_1"]["mean"]  # its table cell is a dash
+    assert "term/tracking" in capsys.readouterr().out
+    with pytest.raises(SystemExit, match="--compare needs models of one robot, got HopperEnv, KukaCircleEnv"):
+        evaluate(["--model", str(tracked), "--compare", str(runs["arm"] / "best_model.zip"), "--out", str(tmp_path)])
