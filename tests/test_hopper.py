@@ -35,6 +35,23 @@ def test_episode_is_truncated_after_its_duration():
     assert len(rewards) == 125  # 1 s at 1 kHz / 8
 
 
+def test_reset_reports_the_contact_of_its_own_state():
+    """Not the last episode's: pybullet keeps its contacts until collision detection runs again.
+    Each reset holds the foot 0-5 cm over the ground, so it is out of contact."""
+    env = HopperEnv(randomize_ground=False)
+    rng = np.random.default_rng(0)
+    ended_in_contact = 0
+    for seed in range(20):
+        info = env.reset(seed=seed)[1]
+        assert env.foot_clearance() > 0 and not info["in_contact"], seed
+        for _ in range(30):
+            info = env.step({"q_des": np.zeros(2), "kp": np.zeros(2), "kd": np.zeros(2),
+                             "tau_ff": rng.uniform(-2.5, 2.5, 2)})[4]
+        ended_in_contact += info["in_contact"]
+    assert ended_in_contact >= 5  # the resets after those are the ones that reported a stale contact
+    env.close()
+
+
 def test_observation_is_base_and_joint_state(hopper):
     env = FixedGainPD(hopper, kp=5.0)
     obs, _, _, _, info = env.step(np.zeros(2))

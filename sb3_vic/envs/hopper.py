@@ -151,6 +151,7 @@ class HopperEnv(ImpedanceEnv):
         base_z = self.ground_height + leg_height + rng.uniform(0.0, 0.05)
         for joint, value in ((self._slider, base_z), (self.joint_ids[0], hip), (self.joint_ids[1], knee)):
             p.resetJointState(self.robot, joint, value, 0.0, physicsClientId=cid)
+        p.performCollisionDetection(physicsClientId=cid)  # else the contacts are the last episode's
         self._peak_force = 0.0
         self._tau_mean_prev = [0.0, 0.0]
 
