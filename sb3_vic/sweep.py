@@ -162,6 +162,7 @@ def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
     if not saved_path.is_file():  # not written by sb3_vic.train: nothing to compare with
         return
     saved, wanted = yaml.safe_load(saved_path.read_text()), yaml.safe_load(config_yaml(config))
+    saved.setdefault("backend", "sb3")  # the only backend before runs recorded theirs
     changes = []
     for key in TRIAL_KEYS:
         then, now = saved.get(key), wanted[key]

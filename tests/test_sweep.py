@@ -1,13 +1,14 @@
 """Sweeps on local Ray (tiny), resume, crash handling, and the report's statistics on fixture data."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
 
 from sb3_vic.report import bootstrap_ci, iqm, report
-from sb3_vic.sweep import expand, load_sweep, run_sweep
+from sb3_vic.sweep import check_unchanged, expand, load_sweep, run_sweep, trial_config
 
 pytest.importorskip("ray")
 
@@ -61,6 +62,18 @@ def test_resume_with_another_config_is_refused_and_changes_nothing(tmp_path):
     assert {p: p.read_bytes() for p in (tmp_path / "sweep").rglob("*") if p.is_file()} == before
     grown = {**sweep, "seeds": [0, 1]}  # more seeds of the same config: the finished one is kept
     assert run_sweep(grown, max_workers=1) == {"total": 2, "skipped": 1, "done": 1, "failed": 0, "running": 0}
+
+
+@pytest.mark.parametrize("name", ["hopper_reduced", "kuka_height_reduced"])
+def test_the_committed_sweeps_still_match_their_configs(name):
+    """So README's reproduction command resumes them (runs saved before configs named their backend too)."""
+    root = Path(__file__).resolve().parents[1]
+    sweep = load_sweep(root / "sweeps" / f"{name}.yml")
+    folder = root / sweep["out"] / "trials"
+    finished = [t for t in expand(sweep) if (folder / t.name / "result.json").exists()]
+    assert len(finished) == len(expand(sweep))
+    for trial in finished:
+        check_unchanged(folder / trial.name, trial_config(trial, sweep))
 
 
 def test_a_crashing_trial_is_recorded_retried_once_and_the_others_finish(tmp_path):
