@@ -1,6 +1,8 @@
 """Registered ids, the checkers of gymnasium and SB3, determinism, and physics servers freed."""
 
+import copy
 import gc
+import pickle
 import subprocess
 import sys
 
@@ -74,6 +76,18 @@ def test_an_env_dropped_without_close_frees_its_physics_server():
     closed = gym.make("sb3_vic/Hopper-Torque-v0")
     closed.close()
     del closed  # closing twice (close, then garbage collection) is fine
+
+
+@pytest.mark.parametrize("copy_of", [lambda env: copy.copy(env.unwrapped), copy.deepcopy, pickle.dumps])
+def test_an_env_cannot_be_copied_so_no_copy_closes_its_server(copy_of):
+    """(A shallow copy of a wrapper shares the env itself, which is fine.)"""
+    env = gym.make("sb3_vic/Hopper-Torque-v0")
+    env.reset(seed=0)
+    with pytest.raises(TypeError, match="owns a PyBullet server and cannot be copied or pickled"):
+        copy_of(env)
+    gc.collect()
+    assert p.isConnected(env.unwrapped._client)
+    env.step(env.action_space.sample())
 
 
 @pytest.mark.parametrize("env_id", sb3_vic.registered_ids())

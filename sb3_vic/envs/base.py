@@ -245,6 +245,11 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             p.disconnect(self._client)
         self._client = None
 
+    def __getstate__(self) -> dict[str, Any]:
+        # A copy would share this env's PyBullet server (and disconnect it when collected).
+        raise TypeError(f"a {type(self).__name__} owns a PyBullet server and cannot be copied or pickled; "
+                        "make another with gym.make (or pickle a function that makes one)")
+
     def __del__(self) -> None:
         # An env dropped without close() would keep its PyBullet server (about 30 MB) until the
         # process ends: a loop of ``gym.make(id).action_space`` ran out of memory. At interpreter
