@@ -60,6 +60,15 @@ def test_bad_commands_raise_value_error(command, match):
         env.step(command)
 
 
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the display check is for Linux")
+def test_gui_without_a_display_is_a_value_error_not_an_exit(monkeypatch):
+    """pybullet's GUI on a headless Linux machine printed "cannot connect to X server" and ended the process."""
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    with pytest.raises(ValueError, match="needs a display.*render_mode='rgb_array'"):
+        gym.make("sb3_vic/Hopper-Torque-v0", render_mode="human")
+
+
 @pytest.mark.parametrize("env_class", [HopperEnv, KukaCircleEnv])
 def test_step_before_reset_is_refused(env_class):
     """Without reset the world is as loaded (the hopper's leg inside the ground): no silent step."""

@@ -16,6 +16,8 @@ The wrappers in :mod:`sb3_vic.wrappers` map a policy's ``[-1, 1]`` action onto t
 from __future__ import annotations
 
 import math
+import os
+import sys
 from collections.abc import Sequence
 from typing import Any, ClassVar
 
@@ -65,6 +67,11 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     ) -> None:
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ValueError(f"render_mode={render_mode!r} is not supported; use None, 'human' or 'rgb_array'")
+        if render_mode == "human" and sys.platform.startswith("linux") and not (
+                os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            # pybullet's GUI would print "cannot connect to X server" and end the whole process
+            raise ValueError("render_mode='human' opens pybullet's GUI, which needs a display, and none is set "
+                             "($DISPLAY); use render_mode='rgb_array' for offscreen frames")
         if isinstance(decimation, bool) or not isinstance(decimation, (int, np.integer)) or decimation < 1:
             raise ValueError(f"decimation must be an integer >= 1, got {decimation!r}")
         if not np.isfinite(episode_duration) or episode_duration <= 0:
