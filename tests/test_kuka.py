@@ -181,3 +181,16 @@ def test_kuka_ids_pass_check_env(env_id):
     env = gym.make(env_id)
     assert env.observation_space.shape == (15,)
     check_env(env, warn=True)
+
+
+def test_table_heights_out_of_reach_are_refused_and_the_edges_start_over_the_table():
+    """Above 1.1 m most random starts missed the table band; the last draw was kept, silently."""
+    with pytest.raises(ValueError, match=r"table_height_range must be a finite pair with 0.5 <= low <= high <= 1.1"):
+        KukaCircleEnv(table_height_range=(0.8, 1.2))
+    for height in (0.5, 1.1):  # the edges, where the fewest draws are accepted (7 % and 5 %)
+        env = KukaCircleEnv(table_height_range=(height, height))
+        for seed in range(40):
+            env.reset(seed=seed)
+            assert 0.03 < env.tool_pose()[0][2] - height < 0.25, (height, seed)
+        env.close()
+

@@ -314,14 +314,15 @@ def all_finite(array: np.ndarray) -> bool:
     return math.isfinite(sum(array.ravel().tolist())) or bool(np.isfinite(array).all())
 
 
-def ordered_pair(name: str, value: Any, minimum: float) -> tuple[float, float]:
-    """``value`` as ``(low, high)`` floats; ValueError unless finite with ``minimum <= low <= high``."""
+def ordered_pair(name: str, value: Any, minimum: float, maximum: float = math.inf) -> tuple[float, float]:
+    """``value`` as ``(low, high)`` floats; ValueError unless finite with ``minimum <= low <= high <= maximum``."""
     try:
         low, high = (float(v) for v in value)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a pair (low, high) of numbers, got {value!r}") from None
-    if not (np.isfinite(low) and np.isfinite(high)) or low > high or low < minimum:
-        raise ValueError(f"{name} must be a finite pair with {minimum} <= low <= high, got {value!r}")
+    if not (np.isfinite(low) and np.isfinite(high)) or not minimum <= low <= high <= maximum:
+        bounds = f"{minimum} <= low <= high" + (f" <= {maximum}" if maximum < math.inf else "")
+        raise ValueError(f"{name} must be a finite pair with {bounds}, got {value!r}")
     return low, high
 
 

@@ -24,6 +24,10 @@ TOOL_OFFSET = 0.045  # m, from the last link's frame to the tool tip, along the 
 TABLE_HALF_EXTENTS = (0.3, 0.4, 0.02)  # m
 TABLE_CENTER_XY = (0.6, 0.0)  # m
 DEFAULT_TARGET_FORCE = 5.0  # N
+#: m; above it the arm's random starts rarely hold the tool 3-25 cm over the table (4.8 % of the
+#: draws at 1.1 m, 58 % at 0.8 m, 7 % at 0.5 m; at 1.2 m 19 of 20 resets found none in 100 draws)
+MAX_TABLE_HEIGHT = 1.1
+START_DRAWS = 1000  # at most, per reset: all fail with probability < 1e-20 at 0.5 and at 1.1 m
 
 #: the six circles (centre x, centre y, radius; m) of the ``circle`` kwarg
 CIRCLES = ((0.55, 0.0, 0.10), (0.65, 0.0, 0.10), (0.60, 0.10, 0.08),
@@ -61,8 +65,9 @@ class KukaCircleEnv(ImpedanceEnv):
     - ``link_contact``: ``-link_contact_penalty`` while any other link touches the table.
 
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
-    (m), ``friction_range`` (Coulomb coefficient) and ``stiffness_range`` (N/m; the contact
-    damping is set to ``2 sqrt(k * 1 kg)``). pybullet applies the stiffness at each contact
+    (m, within 0.5-1.1, where the arm's random starts reach over the table), ``friction_range``
+    (Coulomb coefficient) and ``stiffness_range`` (N/m; the contact damping is set to
+    ``2 sqrt(k * 1 kg)``). pybullet applies the stiffness at each contact
     point, and the flat tool rests on up to four, so under the tool the table is up to 4k stiff.
     Left at None, the table is 0.9 m high, friction 0.5 and rigid (``info["table_stiffness"]``
     is then ``inf``).
@@ -103,10 +108,10 @@ class KukaCircleEnv(ImpedanceEnv):
             raise ValueError(f"target_force must be a positive number of newtons, got {target_force!r}")
         if not np.isfinite(angular_velocity):
             raise ValueError(f"angular_velocity must be finite, got {angular_velocity!r}")
-        ranges = {"table_height_range": (table_height_range, 0.5), "friction_range": (friction_range, 0.0),
-                  "stiffness_range": (stiffness_range, 1e-6)}
-        self.ranges = {name: None if value is None else ordered_pair(name, value, minimum)
-                       for name, (value, minimum) in ranges.items()}
+        ranges = {"table_height_range": (table_height_range, 0.5, MAX_TABLE_HEIGHT),
+                  "friction_range": (friction_range, 0.0, np.inf), "stiffness_range": (stiffness_range, 1e-6, np.inf)}
+        self.ranges = {name: None if value is None else ordered_pair(name, value, minimum, maximum)
+                       for name, (value, minimum, maximum) in ranges.items()}
         if sum(r is not None for r in self.ranges.values()) > 1:
             raise ValueError("set at most one of table_height_range, friction_range and stiffness_range")
         w = nonnegative(distance_weight=distance_weight, velocity_weight=velocity_weight,
@@ -156,7 +161,7 @@ class KukaCircleEnv(ImpedanceEnv):
         if np.isfinite(self.table_stiffness):
             dynamics.update(contactStiffness=self.table_stiffness, contactDamping=2.0 * np.sqrt(self.table_stiffness))
         p.changeDynamics(self._table, -1, physicsClientId=cid, **dynamics)
-        for _ in range(100):  # a random configuration with the tool above the table and no contact
+        for _ in range(START_DRAWS):  # a random configuration with the tool above the table and no contact
             q = np.clip(HOME + rng.uniform(-0.3, 0.3, 7), -LWR_JOINT_LIMITS, LWR_JOINT_LIMITS)
             for joint, value in zip(self.joint_ids, q):
                 p.resetJointState(self.robot, joint, value, 0.0, physicsClientId=cid)
@@ -164,6 +169,9 @@ class KukaCircleEnv(ImpedanceEnv):
             clearance = self.tool_pose()[0][2] - self.table_height
             if 0.03 < clearance < 0.25 and not p.getContactPoints(self.robot, self._table, physicsClientId=cid):
                 break
+        else:
+            raise RuntimeError(f"no start with the tool 3-25 cm over the {self.table_height:.3f} m table and no "
+                               f"contact in {START_DRAWS} draws")
 
     # --- kinematics and contact ---------------------------------------------------------
     def _tool_lists(self) -> tuple[list[float], tuple[float, ...], tuple[float, ...]]:
