@@ -331,10 +331,11 @@ def main(argv: list[str] | None = None) -> None:
         algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
     except (ConfigError, ValueError, TypeError) as error:
         sys.exit(f"sb3_vic.train: error: {error}")
-    try:
-        torch.device("cpu" if args.device == "auto" else args.device)  # ... and on a device torch does not know
-    except RuntimeError as error:
-        sys.exit(f"sb3_vic.train: error: --device {args.device}: {error}")
+    if args.device != "auto":
+        try:
+            torch.device(args.device)  # ... and on a device torch does not know
+        except RuntimeError as error:
+            sys.exit(f"sb3_vic.train: error: --device {args.device}: {error}")
     if args.num_threads > 0:
         torch.set_num_threads(args.num_threads)
     while True:
