@@ -121,8 +121,16 @@ def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = No
             "env_kwargs": dict(env_kwargs or {}), "hyperparams": hyperparams, "sb3_vic_version": sb3_vic.__version__}
 
 
+#: rl_zoo3 keys that name Python objects to import (wrappers, callbacks) or stack frames
+ZOO_KEYS_NOT_SUPPORTED = ("env_wrapper", "vec_env_wrapper", "callback", "frame_stack")
+
+
 def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:
     """Turn an rl_zoo3 entry into the algorithm's constructor kwargs (no code is executed)."""
+    unsupported = [key for key in ZOO_KEYS_NOT_SUPPORTED if key in hyperparams]
+    if unsupported:
+        raise ConfigError(f"sb3_vic.train does not support rl_zoo3's {', '.join(unsupported)}: it builds the env "
+                          "from its id and imports nothing a config names; drop the key, or train with rl_zoo3")
     kwargs = {k: v for k, v in hyperparams.items() if k not in ("n_timesteps", "noise_type", "noise_std",
                                                                "normalize", "n_envs")}
     kwargs.setdefault("policy", "MlpPolicy")

@@ -117,6 +117,8 @@ def run_cli(*args, cwd=ROOT):
     (["--algo", "sac", "--env", "sb3_vic/Hopper-Torque-v0"], "unknown algorithm 'sac'"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--env-kwargs", "kp:-1"], "unknown kwarg 'kp'"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-FixedGain-v0", "--env-kwargs", "kp:-1"], "kp must be finite and > 0"),
+    (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams", "frame_stack:4"],
+     "does not support rl_zoo3's frame_stack"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--device", "banana"],
      "--device banana: Expected one of cpu, cuda"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams", "foo:1"],
