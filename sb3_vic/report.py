@@ -147,6 +147,13 @@ def report(sweep_dir: Path, solved: float | None = None) -> Path:
     arms = load_trials(sweep_dir)
     if not arms:
         raise ValueError(f"{sweep_dir} has no finished trials with evaluations")
+    for arm, trials in arms.items():  # the learning curves average the trials step by step
+        length = min(len(t["timesteps"]) for t in trials)
+        steps = {tuple(np.asarray(t["timesteps"][:length]).tolist()) for t in trials}
+        if len(steps) > 1:
+            starts = " vs ".join(f"{list(s[:3])}..." for s in sorted(steps))
+            raise ValueError(f"the trials of arm {arm!r} were evaluated at different steps ({starts}): "
+                             "were they run with different eval_freq?")
     if solved is None:
         sweep = yaml.safe_load((sweep_dir / "sweep.yml").read_text()) if (sweep_dir / "sweep.yml").exists() else {}
         solved = float(sweep.get("solved_threshold", 0.0))

@@ -140,6 +140,15 @@ def test_report_numbers_match_a_hand_computation(tmp_path):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
 
 
+def test_report_refuses_trials_of_one_arm_evaluated_at_different_steps(tmp_path):
+    """Their learning curves would be averaged at the wrong steps (e.g. after a change of eval_freq)."""
+    root = fixture_sweep(tmp_path, {"a": [1.0, 2.0]})
+    data = dict(np.load(root / "trials" / "a__seed=1" / "attempt_1" / "evaluations.npz"))
+    np.savez(root / "trials" / "a__seed=1" / "attempt_1" / "evaluations.npz", **{**data, "timesteps": [50, 100, 150]})
+    with pytest.raises(ValueError, match=r"arm 'a' were evaluated at different steps \(\[50, 100, 150\]\.\.\. vs"):
+        report(root)
+
+
 def test_statistics_helpers():
     assert iqm(np.array([1.0, 2.0, 3.0, 100.0, 4.0, 5.0, 6.0, 7.0])) == pytest.approx(4.5)  # mean of 3, 4, 5, 6
     low, high = bootstrap_ci(np.arange(20.0), np.mean)
