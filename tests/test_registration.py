@@ -64,6 +64,20 @@ def test_make_with_module_prefix_needs_no_prior_import():
     assert out.strip().endswith("(4,)")
 
 
+def test_subproc_vec_env_workers_make_the_prefixed_ids():
+    """SB3's SubprocVecEnv workers start from a forkserver without the caller's imports (README)."""
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    envs = make_vec_env("sb3_vic:sb3_vic/Hopper-Torque-v0", n_envs=2, seed=0, vec_env_cls=SubprocVecEnv)
+    try:
+        assert envs.reset().shape == (2, 6)
+        obs, rewards, dones, infos = envs.step(np.zeros((2, 2)))
+        assert obs.shape == (2, 6) and {"q_des", "reward_terms"} <= set(infos[0])
+    finally:
+        envs.close()
+
+
 def test_an_env_dropped_without_close_frees_its_physics_server():
     """Each PyBullet server holds about 30 MB: a loop of ``gym.make(id).action_space`` used to run out of memory."""
     env = gym.make("sb3_vic/KukaCircle-Torque-v0")
