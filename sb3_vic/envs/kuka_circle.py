@@ -67,8 +67,8 @@ class KukaCircleEnv(ImpedanceEnv):
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
     (m, within 0.5-1.1, where the arm's random starts reach over the table), ``friction_range``
     (Coulomb coefficient) and ``stiffness_range`` (N/m; the contact damping is set to
-    ``2 sqrt(k * 1 kg)``). pybullet applies the stiffness at each contact
-    point, and the flat tool rests on up to four, so under the tool the table is up to 4k stiff.
+    ``2 sqrt(k * 1 kg)``). pybullet applies the stiffness at each contact point, and the flat
+    tool rests on up to four, so under the tool the table is up to 4k stiff.
     Left at None, the table is 0.9 m high, friction 0.5 and rigid (``info["table_stiffness"]``
     is then ``inf``).
 
