@@ -181,6 +181,10 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     """Run every unfinished trial on Ray; returns the counts of done, skipped and failed trials."""
     import ray
 
+    local_cpus = max_workers or os.cpu_count() or 1
+    if not cpus_per_trial > 0 or (address is None and cpus_per_trial > local_cpus):
+        raise ConfigError(f"cpus per trial must be > 0 and at most the local Ray's {local_cpus} CPUs, got "
+                          f"{cpus_per_trial} (a trial that needs more would wait forever)")
     out = Path(sweep["out"])
     trials = expand(sweep)
     configs = {t.name: trial_config(t, sweep) for t in trials}  # fail before starting anything
@@ -196,7 +200,7 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     if address:
         ray.init(address=address, log_to_driver=False)
     else:
-        ray.init(num_cpus=max_workers or os.cpu_count(), include_dashboard=False, log_to_driver=False)
+        ray.init(num_cpus=local_cpus, include_dashboard=False, log_to_driver=False)
     remote = ray.remote(num_cpus=cpus_per_trial)(run_trial)
     threads = max(int(cpus_per_trial), 1)
     eval_freq, eval_episodes = int(sweep.get("eval_freq", 10000)), int(sweep.get("eval_episodes", 5))

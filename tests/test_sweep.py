@@ -86,6 +86,14 @@ def test_a_crashing_trial_is_recorded_retried_once_and_the_others_finish(tmp_pat
     assert (crashed / "attempt_1" / "error.txt").exists() and not (crashed / "result.json").exists()
 
 
+@pytest.mark.parametrize("cpus", [0.0, 3.0])
+def test_cpus_per_trial_that_cannot_be_scheduled_are_refused(tmp_path, cpus):
+    """0 ran every trial at once; more than the local Ray has left the sweep waiting forever."""
+    with pytest.raises(ValueError, match=f"cpus per trial must be > 0 and at most the local Ray's 2 CPUs, got {cpus}"):
+        run_sweep(sweep_config(tmp_path, [5.0]), cpus_per_trial=cpus, max_workers=2)
+    assert not (tmp_path / "sweep").exists()
+
+
 def test_load_sweep_names_what_is_missing(tmp_path):
     path = tmp_path / "s.yml"
     path.write_text("out: x\nseeds: [0]\narms: []\n")
