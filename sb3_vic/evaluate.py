@@ -38,7 +38,7 @@ def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
                 ) -> tuple[BaseAlgorithm, str, dict[str, Any], VecNormalize | None]:
     """The model, its env id and kwargs (from the run's config.yml unless given), and its VecNormalize."""
     config = run_config_of(model_path)
-    env_id = evaluation_env_id(model_path, env_id)
+    env_id = evaluation_env_id(model_path, env_id, config)
     kwargs = {**config.get("env_kwargs", {}), **env_kwargs}
     model = algo_class(config.get("algo", "td3"), config.get("backend", "sb3")).load(model_path, device="cpu")
     normalizer = None
@@ -59,9 +59,8 @@ def run_config_of(model_path: Path) -> dict[str, Any]:
     return yaml.safe_load(config_path.read_text()) if config_path else {}
 
 
-def evaluation_env_id(model_path: Path, env_id: str | None) -> str:
-    """The id to evaluate ``model_path`` on: ``env_id``, checked against the run's, or the run's."""
-    config = run_config_of(model_path)
+def evaluation_env_id(model_path: Path, env_id: str | None, config: dict[str, Any]) -> str:
+    """The id to evaluate ``model_path`` on: ``env_id``, checked against its run's ``config``, or the run's."""
     if env_id is None and "env_id" not in config:
         raise ConfigError(f"no config.yml beside {model_path}: pass --env")
     env_id = resolve_env_id(env_id or config["env_id"])
@@ -128,11 +127,12 @@ def main(argv: list[str] | None = None) -> None:
     try:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
         paths = [args.model, *args.compare]
-        robots = {TASKS[variant_of(evaluation_env_id(path, args.env))[0]].env_class.__name__ for path in paths}
+        env_ids = [evaluation_env_id(path, args.env, run_config_of(path)) for path in paths]
+        robots = {TASKS[variant_of(env_id)[0]].env_class.__name__ for env_id in env_ids}
         if len(robots) > 1:
             raise ConfigError(f"--compare needs models of one robot, got {', '.join(sorted(robots))}")
-        results = {name: evaluate_model(path, args.env, env_kwargs, seeds, video=args.video and i == 0)
-                   for i, (name, path) in enumerate(zip(labels(paths), paths))}
+        results = {name: evaluate_model(path, env_id, env_kwargs, seeds, video=args.video and i == 0)
+                   for i, (name, path, env_id) in enumerate(zip(labels(paths), paths, env_ids))}
     except (ConfigError, ValueError, TypeError) as error:
         sys.exit(f"sb3_vic.evaluate: error: {error}")
     out = args.out or args.model.parent / "evaluation"

@@ -188,10 +188,10 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     out = Path(sweep["out"])
     trials = expand(sweep)
     configs = {t.name: trial_config(t, sweep) for t in trials}  # fail before starting anything
-    pending = [t for t in trials if not (out / "trials" / t.name / RESULT).exists()]
-    for trial in trials:
-        if trial not in pending:
-            check_unchanged(out / "trials" / trial.name, configs[trial.name])
+    finished = [t for t in trials if (out / "trials" / t.name / RESULT).exists()]
+    for trial in finished:
+        check_unchanged(out / "trials" / trial.name, configs[trial.name])
+    pending = [t for t in trials if t not in finished]
     (out / "trials").mkdir(parents=True, exist_ok=True)
     (out / "sweep.yml").write_text(yaml.safe_dump(sweep, sort_keys=False))
     counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0, "running": 0}
