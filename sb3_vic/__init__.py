@@ -3,7 +3,11 @@
 Importing the package registers its env ids, e.g. ``sb3_vic/Hopper-VariableGain-v0``.
 """
 
-from sb3_vic.registration import register_envs, registered_ids
+from sb3_vic._quiet import import_pybullet_quietly
+
+import_pybullet_quietly()
+
+from sb3_vic.registration import register_envs, registered_ids  # noqa: E402
 
 __version__ = "0.1.0"
 

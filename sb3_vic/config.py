@@ -18,7 +18,7 @@ from typing import Any
 import yaml
 from torch import nn
 
-ALGOS = ("ddpg", "td3")
+ALGOS = ("ddpg", "td3", "sac", "tqc", "crossq")
 
 ACTIVATIONS = ("ReLU", "Tanh", "ELU", "LeakyReLU", "SiLU", "GELU", "Sigmoid")
 #: names a config string may use, mapped to what they stand for
@@ -91,21 +91,26 @@ def packaged_config(algo: str) -> Path:
     return Path(str(resources.files("sb3_vic.zoo_configs") / f"{algo}.yml"))
 
 
-def load_config(path: str | Path) -> dict[str, dict[str, Any]]:
-    """Load a zoo config file safely; ConfigError names the file (and line) on failure."""
+def load_yaml(path: str | Path) -> Any:
+    """A YAML file, read safely; ConfigError names the file (and line) when it cannot be read or parsed."""
     path = Path(path)
     try:
         text = path.read_text()
     except OSError as error:
-        raise ConfigError(f"cannot read config {path}: {error.strerror}") from None
+        raise ConfigError(f"cannot read {path}: {error.strerror}") from None
     try:
-        config = yaml.safe_load(text)
+        return yaml.safe_load(text)
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
         where = f", line {mark.line + 1}" if mark else ""
         raise ConfigError(f"malformed YAML in {path}{where}: {error.problem or error.context}") from None
     except yaml.YAMLError as error:
         raise ConfigError(f"malformed YAML in {path}: {error}") from None
+
+
+def load_config(path: str | Path) -> dict[str, dict[str, Any]]:
+    """Load a zoo config file safely; ConfigError names the file (and line) on failure."""
+    config = load_yaml(path)
     if not isinstance(config, dict) or not all(isinstance(v, dict) for v in config.values()):
         raise ConfigError(f"{path} must map env ids to dicts of hyperparameters")
     return config

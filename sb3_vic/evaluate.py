@@ -20,18 +20,17 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
-import yaml
 from PIL import Image
 from rich.console import Console
 from rich.table import Table
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from sb3_vic import plots
+from sb3_vic import runs
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.evaluation import Episode, episode_metrics, rollout
-from sb3_vic.registration import TASKS, variant_of
-from sb3_vic.train import algo_class, resolve_env_id
+from sb3_vic.registration import robot_class, variant_of
+from sb3_vic.training import algo_class, resolve_env_id
 
 
 def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
@@ -42,21 +41,19 @@ def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
     kwargs = {**config.get("env_kwargs", {}), **env_kwargs}
     model = algo_class(config.get("algo", "td3"), config.get("backend", "sb3")).load(model_path, device="cpu")
     normalizer = None
-    stats = next((p for p in (model_path.parent / "vecnormalize.pkl",
-                              model_path.parent / "checkpoint" / "vecnormalize.pkl") if p.is_file()), None)
-    if stats is not None:
+    stats = model_path.parent / "vecnormalize.pkl"
+    if stats.is_file():
         normalizer = VecNormalize.load(str(stats), DummyVecEnv([lambda: gym.make(env_id, **kwargs)]))
         normalizer.training = False
     return model, env_id, kwargs, normalizer
 
 
 def run_config_of(model_path: Path) -> dict[str, Any]:
-    """The ``config.yml`` of the run that saved ``model_path`` (beside it or one folder up), or {}."""
+    """The ``config.yml`` of the run that saved ``model_path`` (:func:`sb3_vic.runs.run_folder_of`), or {}."""
     if not model_path.is_file():
         raise ConfigError(f"no model file at {model_path}")
-    config_path = next((p / "config.yml" for p in (model_path.parent, model_path.parent.parent)
-                        if (p / "config.yml").is_file()), None)
-    return yaml.safe_load(config_path.read_text()) if config_path else {}
+    run_dir = runs.run_folder_of(model_path)
+    return runs.read_run_config(run_dir) if run_dir else {}
 
 
 def evaluation_env_id(model_path: Path, env_id: str | None, config: dict[str, Any]) -> str:
@@ -76,11 +73,12 @@ def _check_same_robot_and_control(model_path: Path, trained_on: str, env_id: str
     policy under conditions it was not trained on is the point of the paper's robustness tests.
     A policy of another parametrisation has matching shapes but means something else (torques
     read as targets), so SB3 would run it without complaint."""
-    (task, control, _), (other_task, other_control, _) = variant_of(trained_on), variant_of(env_id)
-    if TASKS[task].env_class is not TASKS[other_task].env_class or control != other_control:
+    (_, control, _), (_, other_control, _) = variant_of(trained_on), variant_of(env_id)
+    robot, other_robot = robot_class(trained_on), robot_class(env_id)
+    if robot is not other_robot or control != other_control:
         raise ConfigError(f"{model_path} was trained on {trained_on} ({control} control of the "
-                          f"{TASKS[task].env_class.__name__}); {env_id} is {other_control} control of the "
-                          f"{TASKS[other_task].env_class.__name__}: pick an id with the same robot and control")
+                          f"{robot.__name__}); {env_id} is {other_control} control of the "
+                          f"{other_robot.__name__}: pick an id with the same robot and control")
 
 
 def evaluate_model(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any], seeds: list[int],
@@ -128,7 +126,7 @@ def main(argv: list[str] | None = None) -> None:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
         paths = [args.model, *args.compare]
         env_ids = [evaluation_env_id(path, args.env, run_config_of(path)) for path in paths]
-        robots = {TASKS[variant_of(env_id)[0]].env_class.__name__ for env_id in env_ids}
+        robots = {robot_class(env_id).__name__ for env_id in env_ids}
         if len(robots) > 1:
             raise ConfigError(f"--compare needs models of one robot, got {', '.join(sorted(robots))}")
         results = {name: evaluate_model(path, env_id, env_kwargs, seeds, video=args.video and i == 0)
@@ -155,15 +153,7 @@ def main(argv: list[str] | None = None) -> None:
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
     first = {name: episodes[0] for name, (_, episodes) in results.items()}
     main_episode = next(iter(first.values()))
-    if main_episode.robot == "hopper":
-        figures = {"impedance_profile.png": plots.impedance_profile(main_episode.infos, main_episode.dt,
-                                                                    ["hip", "knee"])}
-        if args.compare:
-            figures["comparison.png"] = plots.hopper_comparison({n: e.infos for n, e in first.items()},
-                                                               main_episode.dt)
-    else:
-        figures = {"table_force.png": plots.table_force({n: e.infos for n, e in first.items()}, main_episode.dt,
-                                                        main_episode.target_force)}
+    figures = main_episode.robot.episode_figures({n: e.infos for n, e in first.items()}, main_episode.dt)
     for name, figure in figures.items():
         figure.savefig(out / name, dpi=100)
     if args.video:

@@ -3,11 +3,15 @@
 ``sb3_vic/Hopper-VariableGain-Tracking-v0`` is :class:`~sb3_vic.envs.HopperEnv` wrapped in
 :class:`~sb3_vic.wrappers.VariableGainPD` and then :class:`~sb3_vic.wrappers.TrajectoryTrackingReward`.
 An id's kwargs go to whichever of the three takes them; unknown kwargs raise ``ValueError``.
+A robot is one :class:`~sb3_vic.envs.ImpedanceEnv` subclass; :func:`register_robot` gives it
+every id. Each id's entry point is a string (``"sb3_vic.registration:make_<task>_<control>"``),
+so ``gym.make(id).spec.to_json()`` round-trips.
 """
 
 from __future__ import annotations
 
 import inspect
+import sys
 from dataclasses import dataclass, field
 from functools import partial
 from typing import Any
@@ -16,7 +20,7 @@ import gymnasium as gym
 import numpy as np
 
 from sb3_vic.envs import HopperEnv, ImpedanceEnv, KukaCircleEnv
-from sb3_vic.envs.kuka_circle import KUKA_DAMPING, KUKA_KP
+from sb3_vic.envs.base import ROBOT_PIECES
 from sb3_vic.wrappers import FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
 from sb3_vic.wrappers.control import ImpedanceAction
 
@@ -25,33 +29,14 @@ NAMESPACE = "sb3_vic"
 
 @dataclass(frozen=True)
 class Task:
-    """One row of the id table: an env class, its default kwargs, and the ids it gets."""
+    """One row of the id table: a robot class, its task's env kwargs, and whether it gets tracking ids."""
 
     env_class: type[ImpedanceEnv]
-    #: default kwargs of each parametrisation ("Torque", "FixedGain", "VariableGain") and "Tracking"
-    control_defaults: dict[str, dict[str, Any]]
     env_kwargs: dict[str, Any] = field(default_factory=dict)
-    #: whether the -Tracking variants are registered
     tracking: bool = True
 
 
-HOPPER_DEFAULTS = {"Torque": {}, "FixedGain": {"kp": 5.0}, "VariableGain": {"kp_range": (0.5, 10.0)},
-                   "Tracking": {"k": 1.0}}
-_KUKA_KP = np.array(KUKA_KP)
-KUKA_DEFAULTS = {
-    "Torque": {},
-    "FixedGain": {"kp": KUKA_KP, "kd": tuple(float(x) for x in np.array(KUKA_DAMPING) * np.sqrt(_KUKA_KP))},
-    "VariableGain": {"kp_range": (tuple(_KUKA_KP / 10), tuple(2 * _KUKA_KP)), "damping": KUKA_DAMPING},
-    "Tracking": {"k": 1.0},
-}
-
-TASKS: dict[str, Task] = {
-    "Hopper": Task(HopperEnv, HOPPER_DEFAULTS),
-    "KukaCircle": Task(KukaCircleEnv, KUKA_DEFAULTS),
-    "KukaCircleHeight": Task(KukaCircleEnv, KUKA_DEFAULTS, {"table_height_range": (0.8, 1.0)}, tracking=False),
-    "KukaCircleFriction": Task(KukaCircleEnv, KUKA_DEFAULTS, {"friction_range": (0.0, 1.0)}, tracking=False),
-    "KukaCircleStiffness": Task(KukaCircleEnv, KUKA_DEFAULTS, {"stiffness_range": (50.0, 500.0)}, tracking=False),
-}
+TASKS: dict[str, Task] = {}
 
 CONTROLS: dict[str, type[ImpedanceAction]] = {
     "Torque": TorqueControl,
@@ -75,12 +60,15 @@ def make_env(task: str, control: str, tracking: bool, **kwargs: Any) -> gym.Env:
     groups = {"env": _parameters(env_class), "control": _parameters(control_class),
               "tracking": _parameters(TrajectoryTrackingReward) if tracking else set()}
     split: dict[str, dict[str, Any]] = {name: {} for name in groups}
+    name = env_id(task, control, tracking)
     for key, value in kwargs.items():
-        owner = next((name for name, params in groups.items() if key in params), None)
+        owner = next((group for group, params in groups.items() if key in params), None)
         if owner is None:
             allowed = sorted(set().union(*groups.values()))
-            raise ValueError(f"unknown kwarg {key!r} for {env_id(task, control, tracking)}; allowed: {allowed}")
-        _check_type(key, value, groups[owner][key], env_id(task, control, tracking))
+            hint = (f" ({control_class.__name__} has no position targets, so no target map)"
+                    if key.startswith("target_") else "")
+            raise ValueError(f"unknown kwarg {key!r} for {name}{hint}; allowed: {allowed}")
+        _check_type(key, value, groups[owner][key], name)
         split[owner][key] = value
     env: gym.Env = control_class(env_class(**split["env"]), **split["control"])
     if tracking:
@@ -114,30 +102,89 @@ def _check_type(key: str, value: Any, param: inspect.Parameter, name: str) -> No
         raise ValueError(f"kwarg {key!r} of {name} must be {kind}, got {value!r}")
 
 
-def _variants() -> list[tuple[str, str, bool]]:
-    """Every (task, control, tracking) that gets an id."""
-    return [(name, control, tracking)
-            for name, task in TASKS.items()
+def _variants(task: str) -> list[tuple[str, str, bool]]:
+    """Every (task, control, tracking) that ``task`` gets an id for."""
+    return [(task, control, tracking)
             for control, control_class in CONTROLS.items()
-            for tracking in ((False, True) if task.tracking and control_class.has_position_targets else (False,))]
+            for tracking in ((False, True) if TASKS[task].tracking and control_class.has_position_targets else (False,))]
 
 
 def registered_ids() -> list[str]:
-    """Every id this package registers."""
-    return [env_id(*variant) for variant in _variants()]
+    """Every id registered through :func:`register_robot`."""
+    return [env_id(*variant) for task in TASKS for variant in _variants(task)]
 
 
 def variant_of(id_: str) -> tuple[str, str, bool]:
     """``(task, control, tracking)`` of a registered id; KeyError for any other id."""
-    return {env_id(*variant): variant for variant in _variants()}[id_]
+    return {env_id(*variant): variant for task in TASKS for variant in _variants(task)}[id_]
+
+
+def robot_class(id_: str) -> type[ImpedanceEnv]:
+    """The robot class behind a registered id."""
+    return TASKS[variant_of(id_)[0]].env_class
+
+
+def missing_pieces(env_class: type) -> list[str]:
+    """What ``env_class`` lacks of a robot (``ROBOT_PIECES``); empty for a complete one.
+
+    >>> missing_pieces(HopperEnv)
+    []
+    >>> missing_pieces(ImpedanceEnv)[:2]
+    ['joint_names', 'damping_ratio']
+    """
+    if not (isinstance(env_class, type) and issubclass(env_class, ImpedanceEnv)):
+        return ["a subclass of sb3_vic.envs.ImpedanceEnv"]
+    def owner(piece: str) -> type | None:  # the class of the MRO that defines ``piece``
+        return next((cls for cls in env_class.__mro__ if piece in vars(cls)), None)
+
+    missing = [piece for piece in ROBOT_PIECES if owner(piece) in (None, ImpedanceEnv)]
+    defaults = getattr(env_class, "control_defaults", {})
+    missing += [f"control_defaults[{control!r}]" for control in (*CONTROLS, "Tracking")
+                if "control_defaults" not in missing and control not in defaults]
+    return missing
+
+
+def register_robot(task: str, env_class: type[ImpedanceEnv], env_kwargs: dict[str, Any] | None = None,
+                   tracking: bool = True) -> list[str]:
+    """Register ``task``'s ids: ``env_class`` under each parametrisation (and with the tracking reward).
+
+    The ids get the robot's ``control_defaults`` and ``env_kwargs`` as their default kwargs.
+    Returns the ids. ValueError, naming the missing piece, if ``env_class`` is not a complete
+    robot (``sb3_vic.envs.base.ROBOT_PIECES``), or if ``task`` is taken by another robot.
+    """
+    missing = missing_pieces(env_class)
+    if missing:
+        name = getattr(env_class, "__name__", repr(env_class))
+        raise ValueError(f"{name} cannot be registered as a robot: it lacks {', '.join(missing)}")
+    if not task.isidentifier():
+        raise ValueError(f"task names are identifiers (letters, digits, _), got {task!r}")
+    new = Task(env_class, dict(env_kwargs or {}), tracking)
+    if TASKS.get(task, new) != new:
+        raise ValueError(f"task {task!r} is already registered with {TASKS[task]}")
+    TASKS[task] = new
+    module = sys.modules[__name__]
+    for _, control, with_tracking in _variants(task):
+        id_ = env_id(task, control, with_tracking)
+        creator = f"make_{task}_{control}{'_Tracking' if with_tracking else ''}"
+        setattr(module, creator, partial(make_env, task, control, with_tracking))
+        if id_ not in gym.registry:
+            defaults = env_class.control_defaults
+            kwargs = {**new.env_kwargs, **defaults[control], **(defaults["Tracking"] if with_tracking else {})}
+            gym.register(id_, entry_point=f"{__name__}:{creator}", kwargs=kwargs)
+    return [env_id(*variant) for variant in _variants(task)]
+
+
+def unregister_robot(task: str) -> None:
+    """Remove ``task`` and its ids (e.g. a robot registered for a test)."""
+    for variant in _variants(task):
+        gym.registry.pop(env_id(*variant), None)
+    del TASKS[task]
 
 
 def register_envs() -> None:
-    """Register every id (idempotent)."""
-    for name, control, tracking in _variants():
-        task = TASKS[name]
-        id_ = env_id(name, control, tracking)
-        if id_ not in gym.registry:
-            kwargs = {**task.env_kwargs, **task.control_defaults[control],
-                      **(task.control_defaults["Tracking"] if tracking else {})}
-            gym.register(id_, entry_point=partial(make_env, name, control, tracking), kwargs=kwargs)
+    """Register the package's own robots' ids (idempotent)."""
+    register_robot("Hopper", HopperEnv)
+    register_robot("KukaCircle", KukaCircleEnv)
+    register_robot("KukaCircleHeight", KukaCircleEnv, {"table_height_range": (0.8, 1.0)}, tracking=False)
+    register_robot("KukaCircleFriction", KukaCircleEnv, {"friction_range": (0.0, 1.0)}, tracking=False)
+    register_robot("KukaCircleStiffness", KukaCircleEnv, {"stiffness_range": (50.0, 500.0)}, tracking=False)

@@ -22,7 +22,6 @@ import pybullet as p
 import sb3_vic  # noqa: F401  (registers the ids)
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.envs.kuka_circle import HOME, LWR_JOINT_LIMITS, TOOL_OFFSET, KukaCircleEnv
-from sb3_vic.evaluation import circle_metrics
 from sb3_vic.wrappers import VariableGainPD
 
 DOWN = (1.0, 0.0, 0.0, 0.0)  # quaternion (x, y, z, w): the tool's z axis pointing straight down
@@ -111,14 +110,16 @@ def main(argv: list[str] | None = None) -> None:
         CircleController(env, hover_height=args.hover)
     except (ConfigError, ValueError, TypeError, gym.error.Error) as error:
         sys.exit(f"sb3_vic.scripted: error: {error}")
-    print("| episode seed | return | circle error (m) | mean abs force error (N) | out of contact |")
-    print("|---|---|---|---|---|")
+    print("After the first second (the approach):")
+    print("| episode seed | return | circle error (m) | mean abs force error (N) | in contact | other link on table "
+          "| solved |")
+    print("|---|---|---|---|---|---|---|")
     for episode in range(args.episodes):
         seed = args.seed + episode
         episode_return, infos = run_episode(args.env, seed, env_kwargs, args.hover)
-        m = circle_metrics(infos, env.unwrapped.target_force)
+        m = KukaCircleEnv.episode_metrics(infos, env.unwrapped.dt)
         print(f"| {seed} | {episode_return:.1f} | {m['circle_error']:.4f} | {m['force_error']:.2f} | "
-              f"{m['out_of_contact']:.2f} |")
+              f"{m['in_contact']:.2f} | {m['link_contact']:.2f} | {KukaCircleEnv.solved(m)} |")
 
 
 if __name__ == "__main__":

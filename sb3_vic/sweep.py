@@ -17,7 +17,7 @@ A sweep config is YAML::
         seeds: [0, 1, 2]                          # optional, per arm
         hyperparams: {noise_std: 0.2}             # optional, per arm
 
-The grid is algo x arms x env kwargs x seeds; each trial is one :func:`sb3_vic.train.train`
+The grid is algo x arms x env kwargs x seeds; each trial is one :func:`sb3_vic.training.train`
 run, in ``<out>/trials/<trial>/attempt_<n>/``. Trials run in parallel as Ray tasks, one CPU
 (and one torch thread) each by default; ``--address`` joins an existing cluster. A trial that
 raises is recorded with its error and retried once; the others go on. A finished trial has a
@@ -43,7 +43,8 @@ import yaml
 from rich.live import Live
 from rich.table import Table
 
-from sb3_vic.config import ConfigError
+from sb3_vic.config import ConfigError, load_yaml
+from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, read_run_config
 
 RESULT = "result.json"
 
@@ -72,12 +73,7 @@ class Trial:
 
 def load_sweep(path: Path) -> dict[str, Any]:
     """The sweep config; ConfigError says what is missing or malformed."""
-    try:
-        sweep = yaml.safe_load(path.read_text())
-    except OSError as error:
-        raise ConfigError(f"cannot read sweep config {path}: {error.strerror}") from None
-    except yaml.YAMLError as error:
-        raise ConfigError(f"malformed YAML in {path}: {error}") from None
+    sweep = load_yaml(path)
     if not isinstance(sweep, dict):
         raise ConfigError(f"{path} must be a mapping")
     for key in ("out", "n_timesteps", "seeds", "arms"):
@@ -114,8 +110,8 @@ def expand(sweep: dict[str, Any]) -> list[Trial]:
 
 
 def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
-    """The :func:`sb3_vic.train.train` config of a trial: its id's packaged zoo entry, overridden."""
-    from sb3_vic.train import run_config
+    """The :func:`sb3_vic.training.train` config of a trial: its id's packaged zoo entry, overridden."""
+    from sb3_vic.training import run_config
 
     return run_config(trial.algo, trial.env_id, trial.seed, sweep.get("conf_file"),
                       {**trial.hyperparams, "n_timesteps": sweep["n_timesteps"]}, trial.env_kwargs)
@@ -126,7 +122,7 @@ def run_trial(trial: Trial, config: dict[str, Any], folder: Path, attempt: int, 
     """Train one trial in ``folder/attempt_<n>``; returns its record (status ``done`` or ``failed``)."""
     import torch
 
-    from sb3_vic.train import train
+    from sb3_vic.training import TrainOptions, train
 
     torch.set_num_threads(threads)
     run_dir = folder / f"attempt_{attempt}"
@@ -135,15 +131,13 @@ def run_trial(trial: Trial, config: dict[str, Any], folder: Path, attempt: int, 
               "run_dir": str(run_dir.relative_to(folder))}
     start = time.time()
     try:
-        train(config, run_dir, eval_freq=eval_freq, eval_episodes=eval_episodes, progress_bar=False, device="cpu")
+        train(config, run_dir, TrainOptions(eval_freq, eval_episodes, progress_bar=False, device="cpu"))
     except Exception as error:  # a crashing trial is recorded, never fatal to the sweep
         (run_dir / "error.txt").write_text(traceback.format_exc())
         return {**record, "status": "failed", "error": f"{type(error).__name__}: {error}",
                 "seconds": time.time() - start}
     result = {**record, "status": "done", "seconds": time.time() - start}
-    tmp = folder / f".{RESULT}.tmp"
-    tmp.write_text(json.dumps(result, indent=2) + "\n")
-    os.replace(tmp, folder / RESULT)
+    atomic_write_text(folder / RESULT, json.dumps(result, indent=2) + "\n")
     return result
 
 
@@ -155,13 +149,11 @@ def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
 
     A trial's folder name holds only its arm and seed, so without this check a resumed sweep
     with, say, another ``n_timesteps`` would skip the old trials and mix them into the new one."""
-    from sb3_vic.train import config_yaml
-
     record = json.loads((folder / RESULT).read_text())
-    saved_path = folder / record["run_dir"] / "config.yml"
-    if not saved_path.is_file():  # not written by sb3_vic.train: nothing to compare with
+    run_dir = folder / record["run_dir"]
+    if not (run_dir / CONFIG).is_file():  # not written by sb3_vic.train: nothing to compare with
         return
-    saved, wanted = yaml.safe_load(saved_path.read_text()), yaml.safe_load(config_yaml(config))
+    saved, wanted = read_run_config(run_dir), yaml.safe_load(config_yaml(config))
     saved.setdefault("backend", "sb3")  # the only backend before runs recorded theirs
     changes = []
     for key in TRIAL_KEYS:

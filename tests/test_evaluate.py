@@ -10,7 +10,7 @@ from stable_baselines3 import TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_vic.evaluate import main as evaluate
-from sb3_vic.evaluation import MIN_FLIGHT_TIME
+from sb3_vic.envs.hopper import MIN_FLIGHT_TIME
 from sb3_vic.train import main as train
 
 TINY = ["-n", "300", "--eval-freq", "150", "--eval-episodes", "1", "--no-progress",
@@ -93,8 +93,9 @@ def test_arm_metrics_force_figure_and_vecnormalize(runs, tmp_path):
     evaluate(["--model", str(runs["arm"] / "best_model.zip"), "--episodes", "1", "--out", str(out)])
     assert is_png(out / "table_force.png")
     episode = json.loads((out / "metrics.json").read_text())["KukaCircleHeight-VariableGain-v0_1"]["episodes"][0]
-    assert {"circle_error", "force_error", "out_of_contact", "term/distance", "term/link_contact"} <= set(episode)
-    assert 0.0 <= episode["out_of_contact"] <= 1.0 and episode["circle_error"] > 0
+    assert {"circle_error", "force_error", "in_contact", "link_contact", "solved", "term/distance",
+            "term/link_contact"} <= set(episode)
+    assert 0.0 <= episode["in_contact"] <= 1.0 and episode["circle_error"] > 0 and episode["solved"] in (0.0, 1.0)
 
 
 def test_training_writes_figures_and_histograms_to_tensorboard(runs):

@@ -2,8 +2,9 @@
 
 import pytest
 
-from sb3_vic.envs.hopper import BODY_WEIGHT
-from sb3_vic.evaluation import hop_metrics
+from sb3_vic.envs.hopper import BODY_WEIGHT, HopperEnv
+
+hop_metrics = HopperEnv.episode_metrics
 
 
 def steps(pattern, heights, force=0.0):

@@ -6,7 +6,7 @@ import numpy as np
 import pybullet as p
 
 from sb3_vic.envs import HopperEnv
-from sb3_vic.envs.base import all_finite, impedance_law
+from sb3_vic.envs.base import impedance_law
 
 
 def set_joint_state(env, q, dq):
@@ -104,9 +104,3 @@ def test_plain_float_law_equals_the_numpy_formula():
             held = list(zip(q_des, kp, kd, tau_ff, tau_max))
             np.testing.assert_allclose(impedance_law(held, q, dq, comp, v_max), expected, rtol=1e-12, atol=1e-12)
 
-
-def test_all_finite_agrees_with_numpy_even_when_the_sum_overflows():
-    for values in ([0.0, 1.0], [np.nan, 1.0], [1.0, np.inf], [-np.inf, np.inf], [1e308, 1e308], [-1e308, -1e308, 5.0]):
-        array = np.array(values)
-        assert all_finite(array) == bool(np.isfinite(array).all()), values
-    assert all_finite(np.array([[1.0, 2.0], [3.0, 4.0]], dtype=np.float32))

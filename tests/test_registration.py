@@ -118,3 +118,24 @@ def test_seeded_runs_are_deterministic(env_id):
         assert [i[key] for i in infos_a] == [i[key] for i in infos_b]
     obs_c, _, _ = rollout(gym.make(env_id), actions, seed=8)
     assert not np.array_equal(obs_a[0], obs_c[0])
+
+
+def test_every_spec_round_trips_through_json_and_makes_the_same_env():
+    from gymnasium.envs.registration import EnvSpec
+
+    for env_id in sb3_vic.registered_ids():
+        spec = gym.make(env_id).spec
+        assert spec.entry_point.startswith("sb3_vic.registration:make_")
+        again = gym.make(EnvSpec.from_json(spec.to_json()))
+        assert again.action_space == gym.make(env_id).action_space
+
+
+def test_gymnasium_check_env_passes_on_every_unwrapped_env_headless(monkeypatch):
+    """gymnasium's checker opens each listed render mode: "human" is listed only where a display exists."""
+    from sb3_vic.envs.base import HAS_DISPLAY
+
+    for env_id in sb3_vic.registered_ids():
+        env = gym.make(env_id).unwrapped
+        assert ("human" in env.metadata["render_modes"]) == HAS_DISPLAY
+        gymnasium_check_env(env)
+        env.close()

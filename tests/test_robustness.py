@@ -16,6 +16,7 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from sb3_vic.config import ConfigError, entry_for, load_config, parse_value
 from sb3_vic.envs import HopperEnv, KukaCircleEnv
+from sb3_vic.runs import checkpoints, latest_checkpoint
 from sb3_vic.train import main
 
 FAST = ["--eval-freq", "-1", "--no-progress", "--hyperparams", "learning_starts:100", "batch_size:32",
@@ -182,7 +183,8 @@ def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normal
     _, err = proc.communicate(timeout=120)
     assert proc.returncode != 0 and "Traceback" not in err
     assert f"continue with: python -m sb3_vic.train --resume {run}" in err
-    checkpoint = run / "checkpoint"
+    checkpoint = latest_checkpoint(run)
+    assert [p.name for p in (run / "checkpoint").iterdir()] == [checkpoint.name]  # the one at the signal
     expected = ["model.zip", "replay_buffer.pkl"] + (["vecnormalize.pkl"] if normalize else [])
     assert sorted(p.name for p in checkpoint.iterdir()) == expected  # and no temporaries
     saved = TD3.load(checkpoint / "model.zip")
@@ -207,6 +209,34 @@ def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normal
         events.Reload()
         tb_steps.append([e.step for e in events.Scalars("rollout/ep_rew_mean")])
     assert len(tb_steps) == 2 and max(tb_steps[0]) <= steps < min(tb_steps[1])
+
+
+def test_a_killed_run_resumes_from_its_latest_periodic_checkpoint(tmp_path):
+    """SIGKILL (as an OOM kill or a power cut) gives no chance to save: only the periodic checkpoint survives."""
+    proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env",
+                             "sb3_vic/Hopper-VariableGain-v0", "-n", "1500", "-f", str(tmp_path), "--no-progress",
+                             "--checkpoint-freq", "500", "--eval-freq", "250", "--eval-episodes", "1",
+                             "--hyperparams", "learning_starts:100", "batch_size:32",
+                             "--env-kwargs", "episode_duration:0.2"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    run = tmp_path / "td3" / "Hopper-VariableGain-v0_1"
+    deadline = time.time() + 120
+    while time.time() < deadline and not checkpoints(run):
+        time.sleep(0.05)
+    proc.kill()
+    proc.communicate(timeout=60)
+    assert proc.returncode == -signal.SIGKILL and not (run / "final_model.zip").exists()
+    (steps, folder), = checkpoints(run)
+    assert steps in (500, 1000)
+    saved = TD3.load(folder / "model.zip")
+    assert saved.num_timesteps == steps
+
+    main(["--resume", str(run), "--no-progress", "--eval-freq", "250", "--eval-episodes", "1"])
+    final = TD3.load(run / "final_model.zip")
+    assert final.num_timesteps == 1500
+    evaluations = np.load(run / "evaluations.npz")["timesteps"].tolist()
+    assert evaluations == [250, 500, 750, 1000, 1250, 1500]  # none lost, none twice
+    assert [s for s, _ in checkpoints(run)] == [1500]  # the last periodic one; the older ones were dropped
 
 
 def header_index(csv: Path, column: str) -> int:

@@ -13,7 +13,9 @@ from stable_baselines3 import DDPG, TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_vic.policies import MlpPolicy
-from sb3_vic.train import RunFolderTaken, main, run_config, train, with_fast_implementations
+from sb3_vic.runs import RunFolderTaken
+from sb3_vic.train import main
+from sb3_vic.training import TrainOptions, run_config, train, with_fast_implementations
 
 ROOT = Path(__file__).resolve().parents[1]
 SHORT = ["-n", "400", "--eval-freq", "200", "--eval-episodes", "1", "--no-progress",
@@ -71,7 +73,7 @@ def test_train_refuses_a_folder_that_holds_a_run_and_leaves_it_as_it_was(tmp_pat
     (tmp_path / "config.yml").write_text("a run's config\n")
     config = run_config("td3", "Hopper-Torque-v0", seed=0, overrides={"n_timesteps": 200})
     with pytest.raises(RunFolderTaken, match="already holds a run"):
-        train(config, tmp_path, eval_freq=-1, progress_bar=False)
+        train(config, tmp_path, TrainOptions(eval_freq=-1, progress_bar=False))
     assert [p.name for p in tmp_path.iterdir()] == ["config.yml"]
     assert (tmp_path / "config.yml").read_text() == "a run's config\n"
 
@@ -114,7 +116,8 @@ def run_cli(*args, cwd=ROOT):
 @pytest.mark.parametrize("args, message", [
     (["--algo", "td3", "--env", "sb3_vic/Hopper-VariableGian-v0"],
      "unknown env id 'sb3_vic/Hopper-VariableGian-v0'; close matches: sb3_vic/Hopper-VariableGain-v0"),
-    (["--algo", "sac", "--env", "sb3_vic/Hopper-Torque-v0"], "unknown algorithm 'sac'"),
+    (["--algo", "a2c", "--env", "sb3_vic/Hopper-Torque-v0"],
+     "unknown algorithm 'a2c'; choose one of ddpg, td3, sac, tqc, crossq"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--env-kwargs", "kp:-1"], "unknown kwarg 'kp'"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-FixedGain-v0", "--env-kwargs", "kp:-1"], "kp must be finite and > 0"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams", "frame_stack:4"],
@@ -122,7 +125,7 @@ def run_cli(*args, cwd=ROOT):
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--device", "banana"],
      "--device banana: Expected one of cpu, cuda"),
     (["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams", "foo:1"],
-     "the hyperparameters do not build a td3 model: TD3.__init__() got an unexpected keyword argument 'foo'"),
+     "the hyperparameters do not build a TD3 model: unknown 'foo'; it takes action_noise, batch_size"),
     (["--algo", "ddpg", "--env", "sb3_vic/Hopper-Torque-v0", "--hyperparams",
       "policy_kwargs:dict(optimizer_kwargs=dict(foreach=True, fused=True))"], "cannot be `True` together"),
 ])
@@ -131,7 +134,7 @@ def test_cli_errors_are_one_line_without_traceback(args, message, tmp_path):
     assert result.returncode != 0
     assert not (tmp_path / "logs").exists()  # no run folder for a run that cannot start
     assert "Traceback" not in result.stderr
-    lines = [line for line in result.stderr.splitlines() if line.strip() and "pybullet build time" not in line]
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and message in lines[0], result.stderr
 
 
@@ -144,8 +147,8 @@ def test_zero_evaluation_episodes_are_refused(tmp_path):
 
 def test_refused_hyperparameters_raise_value_error_from_python(tmp_path):
     config = run_config("td3", "Hopper-Torque-v0", seed=0, overrides={"foo": 1})
-    with pytest.raises(ValueError, match="unexpected keyword argument 'foo'"):
-        train(config, tmp_path, eval_freq=-1, progress_bar=False)
+    with pytest.raises(ValueError, match="unknown 'foo'"):
+        train(config, tmp_path, TrainOptions(eval_freq=-1, progress_bar=False))
 
 
 def test_config_without_the_id_names_close_matches(tmp_path):
@@ -184,3 +187,38 @@ def test_sbx_backend_trains_and_evaluates(tmp_path):
     assert yaml.safe_load((run / "config.yml").read_text())["backend"] == "sbx"
     evaluate(["--model", str(run / "final_model.zip"), "--episodes", "1", "--out", str(tmp_path / "eval")])
     assert (tmp_path / "eval" / "metrics.json").exists()
+
+
+@pytest.mark.parametrize("env_id, task", [("sb3_vic/Hopper-VariableGain-v0", "Hopper"),
+                                          ("sb3_vic/KukaCircleHeight-FixedGain-v0", "KukaCircleHeight")])
+def test_algo_may_be_left_out_and_the_default_is_recorded_and_announced(tmp_path, env_id, task):
+    result = run_cli("--env", env_id, *SHORT, "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.2",
+                     "-f", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines()[0] == f"algo: td3, the default for {task}"
+    (run,) = (tmp_path / "td3").iterdir()
+    assert yaml.safe_load((run / "config.yml").read_text())["algo"] == "td3"
+
+
+def test_an_explicit_algo_overrides_the_default_and_resume_keeps_the_recorded_one(tmp_path):
+    main(["--algo", "ddpg", "--env", "sb3_vic/Hopper-Torque-v0", *SHORT, "--eval-freq", "-1", "-f", str(tmp_path),
+          "--env-kwargs", "episode_duration:0.2", "--checkpoint-freq", "200"])
+    run = tmp_path / "ddpg" / "Hopper-Torque-v0_1"
+    # as if a 600-step run had been killed after its checkpoint at step 400
+    config = yaml.safe_load((run / "config.yml").read_text())
+    config["hyperparams"]["n_timesteps"] = 600
+    (run / "config.yml").write_text(yaml.safe_dump(config))
+    (run / "final_model.zip").unlink()
+    result = run_cli("--resume", str(run), "--no-progress", "--eval-freq", "-1")
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines()[0] == "algo: ddpg, recorded in the run's config.yml"
+    assert DDPG.load(run / "final_model.zip").num_timesteps == 600
+
+
+def test_clis_start_quietly_without_the_pybullet_banner():
+    for module in ("sb3_vic.train", "sb3_vic.evaluate", "sb3_vic.sweep", "sb3_vic.report", "sb3_vic.scripted"):
+        result = subprocess.run([sys.executable, "-m", module, "--help"], capture_output=True, text=True, cwd=ROOT)
+        assert result.returncode == 0 and result.stdout.startswith("usage: ") and result.stderr == "", module
+    result = subprocess.run([sys.executable, "-c", "import sb3_vic, pybullet; print(pybullet.isNumpyEnabled() in (0, 1))"],
+                            capture_output=True, text=True)
+    assert result.stdout == "True\n" and result.stderr == ""

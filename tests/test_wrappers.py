@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from sb3_vic.envs import HopperEnv
-from sb3_vic.wrappers import DEFAULT_DAMPING, FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
+from sb3_vic.envs.hopper import HopperEnv as Hopper
+from sb3_vic.wrappers import FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
 
 Q_LOW, Q_HIGH = np.array([-1.2, -2.4]), np.array([1.2, 2.4])
 
@@ -38,7 +39,7 @@ def test_variable_gain_mapping(hopper, scale, middle):
         c = env.action(np.full(4, a))
         np.testing.assert_allclose(c["q_des"], q)
         np.testing.assert_allclose(c["kp"], kp)
-        np.testing.assert_allclose(c["kd"], DEFAULT_DAMPING * np.sqrt(kp))
+        np.testing.assert_allclose(c["kd"], Hopper.damping_ratio * np.sqrt(kp))
     # targets and gains are independent per joint
     c = env.action(np.array([1.0, -1.0, -1.0, 1.0]))
     np.testing.assert_allclose(c["q_des"], [1.2, -2.4])

@@ -17,10 +17,10 @@ TEXT_FORMATS = ("stdout", "log", "json", "csv")  # a figure or histogram goes to
 class ImpedanceFigureCallback(BaseCallback):
     """Rolls out the current policy once (deterministic) and logs what it does.
 
-    Meant as ``EvalCallback(callback_after_eval=...)``. It logs ``eval/impedance_profile``
-    (q, q_des, Kp and tau per joint; hopper) or ``eval/table_force`` (normal force against the
-    target; arm) as an image, and per-joint histograms ``eval/kp_<j>`` and ``eval/q_des_<j>``
-    of the episode's gains (Nm/rad) and targets (rad).
+    Meant as ``EvalCallback(callback_after_eval=...)``. It logs the robot's first figure
+    (:meth:`~sb3_vic.envs.ImpedanceEnv.episode_figures`: the hopper's ``eval/impedance_profile``,
+    the arm's ``eval/table_force``) as an image, and per-joint histograms ``eval/kp_<j>`` and
+    ``eval/q_des_<j>`` of the episode's gains (Nm/rad) and targets (rad).
 
     Args:
         env_id: the id to roll out (a fresh env each time).
@@ -35,12 +35,8 @@ class ImpedanceFigureCallback(BaseCallback):
     def _on_step(self) -> bool:
         episode = rollout(self.model, self.env_id, self.seed, self.env_kwargs,
                           normalizer=self.model.get_vec_normalize_env())
-        if episode.robot == "hopper":
-            key, figure = "eval/impedance_profile", plots.impedance_profile(episode.infos, episode.dt, ["hip", "knee"])
-        else:
-            key, figure = "eval/table_force", plots.table_force({"policy": episode.infos}, episode.dt,
-                                                                 episode.target_force)
-        self.logger.record(key, Figure(figure, close=True), exclude=TEXT_FORMATS)
+        name, figure = next(iter(episode.robot.episode_figures({"policy": episode.infos}, episode.dt).items()))
+        self.logger.record(f"eval/{name.removesuffix('.png')}", Figure(figure, close=True), exclude=TEXT_FORMATS)
         kp, q_des = plots.series(episode.infos, "kp"), plots.series(episode.infos, "q_des")
         for j in range(kp.shape[1]):
             if np.any(kp[:, j] > 0):

@@ -30,11 +30,20 @@ COMMAND_KEYS = ("q_des", "kp", "kd", "tau_ff")
 COMMAND_KEY_SET = frozenset(COMMAND_KEYS)
 
 
+#: pybullet's GUI needs a display: without one, "human" is not offered (gymnasium's checkers then skip it)
+HAS_DISPLAY = not sys.platform.startswith("linux") or bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+#: what a robot class must define to be registered (:func:`sb3_vic.registration.register_robot`)
+ROBOT_PIECES = ("joint_names", "damping_ratio", "nominal_posture", "control_defaults", "solved_criteria",
+                "episode_metrics", "episode_figures")
+
+
 class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     """Base class of the robots: a DIRECT PyBullet client and the impedance law.
 
     Subclasses load their world in :meth:`_build_world`, set the state in
-    :meth:`_reset_world` and define the observation and reward terms.
+    :meth:`_reset_world` and define the observation and reward terms. Each robot also owns
+    what generic code (registration, evaluation, callbacks) asks of it: the class attributes
+    below and :meth:`episode_metrics` and :meth:`episode_figures`.
 
     Args:
         q_low, q_high: joint position limits, rad, shape ``(n_joints,)``.
@@ -48,7 +57,20 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         render_mode: ``None`` (DIRECT), ``"human"`` (GUI) or ``"rgb_array"`` (offscreen).
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["human", "rgb_array"], "render_fps": 30}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["human", "rgb_array"] if HAS_DISPLAY else ["rgb_array"],
+                                          "render_fps": 30}
+    #: the actuated joints' names, in command order
+    joint_names: ClassVar[tuple[str, ...]]
+    #: ``kd / sqrt(kp)`` the PD parametrisations use unless given damping: scalar or per joint
+    damping_ratio: ClassVar[float | tuple[float, ...]]
+    #: joint positions (rad) the ``"nominal"`` target map centres on
+    nominal_posture: ClassVar[tuple[float, ...]]
+    #: default kwargs of each parametrisation ("Torque", "FixedGain", "VariableGain") and of "Tracking"
+    control_defaults: ClassVar[dict[str, dict[str, Any]]]
+    #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (README, "Learners")
+    default_algo: ClassVar[str] = "td3"
+    #: "solved", as ``{metric: (op, threshold)}`` with op ``"<"``, ``"<="``, ``">"`` or ``">="``: all must hold
+    solved_criteria: ClassVar[dict[str, tuple[str, float]]]
     #: camera for ``rgb_array``: target (m), distance (m), yaw and pitch (deg)
     camera: ClassVar[dict[str, Any]] = {"target": (0.0, 0.0, 0.3), "distance": 1.2, "yaw": 0.0, "pitch": -10.0}
 
@@ -65,13 +87,12 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         divergence_velocity: float = 1000.0,
         render_mode: str | None = None,
     ) -> None:
-        if render_mode not in (None, *self.metadata["render_modes"]):
-            raise ValueError(f"render_mode={render_mode!r} is not supported; use None, 'human' or 'rgb_array'")
-        if render_mode == "human" and sys.platform.startswith("linux") and not (
-                os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        if render_mode == "human" and not HAS_DISPLAY:
             # pybullet's GUI would print "cannot connect to X server" and end the whole process
             raise ValueError("render_mode='human' opens pybullet's GUI, which needs a display, and none is set "
                              "($DISPLAY); use render_mode='rgb_array' for offscreen frames")
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode={render_mode!r} is not supported; use None, 'human' or 'rgb_array'")
         if isinstance(decimation, bool) or not isinstance(decimation, (int, np.integer)) or decimation < 1:
             raise ValueError(f"decimation must be an integer >= 1, got {decimation!r}")
         if not np.isfinite(episode_duration) or episode_duration <= 0:
@@ -82,6 +103,9 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self.q_low = np.asarray(q_low, dtype=np.float64)
         self.q_high = np.asarray(q_high, dtype=np.float64)
         self.n_joints = self.q_low.shape[0]
+        if len(self.joint_names) != self.n_joints or len(self.nominal_posture) != self.n_joints:
+            raise ValueError(f"{type(self).__name__} has {self.n_joints} joints but {len(self.joint_names)} joint_names "
+                             f"and a nominal_posture of {len(self.nominal_posture)}")
         self.tau_max = np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (self.n_joints,)).copy()
         if not np.all(np.isfinite(self.tau_max) & (self.tau_max > 0)):
             raise ValueError(f"tau_max must be finite and > 0, got {tau_max!r}")
@@ -155,10 +179,32 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         """Robot-specific entries of the step's ``info``."""
         return {}
 
+    @classmethod
+    def episode_metrics(cls, infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
+        """The robot's metrics of one episode from its steps' ``info`` (``dt``: the env step, s)."""
+        raise NotImplementedError
+
+    @classmethod
+    def episode_figures(cls, episodes: dict[str, list[dict[str, Any]]], dt: float) -> dict[str, Any]:
+        """Figures (``{file name: matplotlib Figure}``) of one episode per policy, keyed by the policy's
+        name; the first figure is the one TensorBoard shows at each evaluation."""
+        raise NotImplementedError
+
+    @classmethod
+    def solved(cls, metrics: dict[str, float]) -> bool:
+        """Whether an episode's ``metrics`` meet every one of :attr:`solved_criteria` (NaN never does)."""
+        compare = {"<": np.less, "<=": np.less_equal, ">": np.greater, ">=": np.greater_equal}
+        return all(bool(compare[op](metrics[name], threshold)) for name, (op, threshold) in cls.solved_criteria.items())
+
     # --- the impedance law --------------------------------------------------------------
     def _joint_lists(self) -> tuple[list[float], list[float]]:
         states = p.getJointStates(self.robot, self.joint_ids, physicsClientId=self._client)
         return [s[0] for s in states], [s[1] for s in states]
+
+    @property
+    def measured_q(self) -> np.ndarray:
+        """Joint positions (rad, shape ``(n_joints,)``) read after the last step or reset."""
+        return np.array(self._q)
 
     def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
         """Actuated joint positions (rad) and velocities (rad/s), each shape ``(n_joints,)``."""
@@ -178,14 +224,13 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             shapes = {key: _shape_of(action[key]) for key in COMMAND_KEYS}
             raise ValueError(f"each command entry must be {self.n_joints} numbers (shape ({self.n_joints},)), "
                              f"got shapes {shapes} in {action!r}")
-        if not all_finite(stacked):
+        if not np.isfinite(stacked).all():
             bad = [key for key, row in zip(COMMAND_KEYS, stacked) if not np.isfinite(row).all()]
             raise ValueError(f"command entries must be finite, got {({key: action[key] for key in bad})}")
-        rows = stacked.tolist()  # plain floats: NumPy's per-call cost dominates for 2-7 joints
-        if min(rows[1]) < 0 or min(rows[2]) < 0:
+        if np.any(stacked[1:3] < 0):
             raise ValueError(f"gains must be >= 0, got kp={stacked[1]}, kd={stacked[2]}")
         self._command = dict(zip(COMMAND_KEYS, stacked))  # rows of a fresh array: safe to hand out in info
-        self._held = list(zip(*rows, self._tau_max_list))
+        self._held = list(zip(*stacked.tolist(), self._tau_max_list))
 
     def _hold_zero_command(self) -> None:
         self._hold_command(dict(zip(COMMAND_KEYS, np.zeros((len(COMMAND_KEYS), self.n_joints)))))
@@ -218,7 +263,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self._read_state()
         obs = self._observe()
         v = self.divergence_velocity
-        diverged = not (all_finite(obs) and all(abs(x) < v for x in self._dq))
+        diverged = not (np.isfinite(obs).all() and all(abs(x) < v for x in self._dq))
         if diverged:
             terms = {name: 0.0 for name in self._reward_terms()}
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
@@ -282,10 +327,8 @@ def impedance_law(
         tau_comp: the robot's own feedforward torque, Nm.
         max_joint_velocity: the motors' no-load speed, rad/s; ``math.inf`` for no envelope.
 
-    It runs at every physics step, so it uses plain floats and comparisons: for 2-7 joints,
-    NumPy's per-call overhead made the same law 3-8x slower, and the built-in ``min``/``max``
-    1.5x slower (7 joints: 5.5 us in NumPy, 4.2 us with ``min``/``max``, 2.7 us as written, on
-    the 2-core CI machine).
+    It runs at every physics step on plain floats: in NumPy it cost 45 us more per hopper env
+    step (16 physics steps), 1.4 % of a TD3 training step here (BENCHMARKS.md).
     """
     tau = []
     for (q_des, kp, kd, tau_ff, tau_max), qi, dqi, ci in zip(held, q, dq, tau_comp):
@@ -306,12 +349,6 @@ def _shape_of(value: Any) -> tuple[int, ...] | str:
         return np.shape(value)
     except ValueError:
         return "ragged"
-
-
-def all_finite(array: np.ndarray) -> bool:
-    """Whether every entry of ``array`` is finite: ``np.isfinite(array).all()``, 3x faster on
-    tiny arrays (a float sum is finite unless an entry is not or, rarely, the sum overflows)."""
-    return math.isfinite(sum(array.ravel().tolist())) or bool(np.isfinite(array).all())
 
 
 def ordered_pair(name: str, value: Any, minimum: float, maximum: float = math.inf) -> tuple[float, float]:

@@ -17,6 +17,10 @@ STRETCHED_HEIGHT = 2 * SEGMENT_LENGTH + FOOT_RADIUS  # m, hip over the ground wi
 TOTAL_MASS = 0.485 + 0.15 + 0.025 + 0.007  # kg, as in assets/hopper.urdf
 BODY_WEIGHT = TOTAL_MASS * 9.81  # N
 FOOT_STIFFNESS, FOOT_DAMPING = 2.0e4, 150.0  # N/m and N s/m of the foot's rubber contact
+#: a flight phase shorter than this (s) is a bounce, not a hop
+MIN_FLIGHT_TIME = 0.1
+#: m, the least mean jump height of a hopping episode (a fresh policy can bounce)
+MIN_JUMP_HEIGHT = 0.1
 
 
 class HopperEnv(ImpedanceEnv):
@@ -62,6 +66,13 @@ class HopperEnv(ImpedanceEnv):
     """
 
     camera = {"target": (0.0, 0.0, 0.35), "distance": 1.3, "yaw": 0.0, "pitch": -5.0}
+    joint_names = ("hip", "knee")
+    damping_ratio = 0.1 / np.sqrt(5.0)  # the ODRI leg's default gains, kp 5 Nm/rad and kd 0.1 Nm s/rad
+    nominal_posture = (0.6, -1.2)  # rad: the bent stance the resets start around
+    control_defaults = {"Torque": {}, "FixedGain": {"kp": 5.0}, "VariableGain": {"kp_range": (0.5, 10.0)},
+                        "Tracking": {"k": 1.0}}
+    #: hopping: at least two hops per episode, of 0.1 m on average
+    solved_criteria = {"hops": (">=", 2.0), "jump_height_mean": (">=", MIN_JUMP_HEIGHT)}
 
     def __init__(
         self,
@@ -172,8 +183,7 @@ class HopperEnv(ImpedanceEnv):
                 self._next_ground_change = self._draw_ground_change_time()
 
     def _contacts(self) -> tuple:
-        # positional arguments (-2, -2: all links of both bodies): a third faster than keywords
-        return p.getContactPoints(self.robot, self._ground, -2, -2, self._client)
+        return p.getContactPoints(self.robot, self._ground, physicsClientId=self._client)
 
     def _after_physics_step(self, tau: list[float]) -> None:
         contacts = self._contacts()
@@ -214,4 +224,42 @@ class HopperEnv(ImpedanceEnv):
     def _step_info(self) -> dict[str, Any]:
         return {"ground_height": self.ground_height, "base_height": self._base[0] - self.ground_height,
                 "contact_force": self._peak_force, "in_contact": self._in_contact}
+
+    # --- what generic code asks of the robot --------------------------------------------
+    @classmethod
+    def episode_metrics(cls, infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
+        """Hops of one episode.
+
+        A hop is a flight phase (no robot-ground contact) of at least ``MIN_FLIGHT_TIME``;
+        its jump height is the base's apex over the current ground minus the stretched
+        standing height 0.345 m (the foot clearance had the leg been straight).
+
+        Returns ``hops`` (count), ``jump_height_mean`` and ``jump_height_max`` (m, 0 without
+        hops) and ``peak_force_bw``, the episode's peak ground force in body weights.
+        """
+        heights, flight = [], []
+        for info in infos + [{"in_contact": True}]:
+            if not info["in_contact"]:
+                flight.append(info["base_height"])
+            elif flight:
+                if len(flight) * dt >= MIN_FLIGHT_TIME:
+                    heights.append(max(flight) - STRETCHED_HEIGHT)
+                flight = []
+        return {
+            "hops": float(len(heights)),
+            "jump_height_mean": float(np.mean(heights)) if heights else 0.0,
+            "jump_height_max": float(np.max(heights)) if heights else 0.0,
+            "peak_force_bw": max(info["contact_force"] for info in infos) / BODY_WEIGHT,
+        }
+
+    @classmethod
+    def episode_figures(cls, episodes: dict[str, list[dict[str, Any]]], dt: float) -> dict[str, Any]:
+        """``impedance_profile.png`` of the first policy and, for several, ``comparison.png``."""
+        from sb3_vic import plots
+
+        figures = {"impedance_profile.png": plots.impedance_profile(next(iter(episodes.values())), dt,
+                                                                    list(cls.joint_names))}
+        if len(episodes) > 1:
+            figures["comparison.png"] = plots.hopper_comparison(episodes, dt)
+        return figures
 

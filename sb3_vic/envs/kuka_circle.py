@@ -24,6 +24,7 @@ TOOL_OFFSET = 0.045  # m, from the last link's frame to the tool tip, along the 
 TABLE_HALF_EXTENTS = (0.3, 0.4, 0.02)  # m
 TABLE_CENTER_XY = (0.6, 0.0)  # m
 DEFAULT_TARGET_FORCE = 5.0  # N
+APPROACH_TIME = 1.0  # s: the metrics leave out an episode's first second, in which the tool reaches the table
 #: m; above it the arm's random starts rarely hold the tool 3-25 cm over the table (4.8 % of the
 #: draws at 1.1 m, 58 % at 0.8 m, 7 % at 0.5 m; at 1.2 m 19 of 20 resets found none in 100 draws)
 MAX_TABLE_HEIGHT = 1.1
@@ -82,6 +83,18 @@ class KukaCircleEnv(ImpedanceEnv):
     """
 
     camera = {"target": (0.55, 0.0, 0.85), "distance": 1.6, "yaw": 50.0, "pitch": -30.0}
+    joint_names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7")
+    damping_ratio = KUKA_DAMPING
+    nominal_posture = tuple(HOME.tolist())
+    control_defaults = {
+        "Torque": {},
+        "FixedGain": {"kp": KUKA_KP},
+        "VariableGain": {"kp_range": (tuple(float(k) / 10 for k in KUKA_KP), tuple(2.0 * k for k in KUKA_KP))},
+        "Tracking": {"k": 1.0},
+    }
+    #: drawing the circle with the target force, over the episode after the approach
+    solved_criteria = {"circle_error": ("<", 0.02), "force_error": ("<", 1.5), "in_contact": (">=", 0.9),
+                       "link_contact": ("<=", 0.0)}
 
     def __init__(
         self,
@@ -176,7 +189,7 @@ class KukaCircleEnv(ImpedanceEnv):
     # --- kinematics and contact ---------------------------------------------------------
     def _tool_lists(self) -> tuple[list[float], tuple[float, ...], tuple[float, ...]]:
         """Tool tip position (m, world frame), tool axis (unit vector) and the last link's
-        velocity (m/s), each of 3 plain floats (cheaper than NumPy per env step)."""
+        velocity (m/s), each of 3 floats."""
         state = p.getLinkState(self.robot, self._tool, computeLinkVelocity=True, computeForwardKinematics=True,
                                physicsClientId=self._client)
         axis = p.getMatrixFromQuaternion(state[5])[2::3]  # the rotation matrix's third column
@@ -198,8 +211,7 @@ class KukaCircleEnv(ImpedanceEnv):
 
     def _measure_contacts(self) -> None:
         self._force, self._other_contact = 0.0, False
-        # positional arguments (-2, -2: all links of both bodies): a third faster than keywords
-        for contact in p.getContactPoints(self.robot, self._table, -2, -2, self._client):
+        for contact in p.getContactPoints(self.robot, self._table, physicsClientId=self._client):
             if contact[3] == self._tool:
                 self._force += contact[9]
             else:
@@ -235,6 +247,30 @@ class KukaCircleEnv(ImpedanceEnv):
     def _step_info(self) -> dict[str, Any]:
         tip, point = self._tip, self._circle_point
         return {"table_height": self.table_height, "table_friction": self.table_friction,
-                "table_stiffness": self.table_stiffness, "ee_force": self._force,
+                "table_stiffness": self.table_stiffness, "ee_force": self._force, "target_force": self.target_force,
                 "ee_position": np.array(tip), "circle_error": math.dist(tip, point),
                 "in_contact": self._force > 0.0, "link_contact": self._other_contact}
+
+    # --- what generic code asks of the robot --------------------------------------------
+    @classmethod
+    def episode_metrics(cls, infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
+        """Over the episode after its first ``APPROACH_TIME`` seconds: the mean circle error (m),
+        the mean |force error| in contact (N; NaN if never in contact), and the fractions of
+        time the tool touches the table (``in_contact``) and another link does (``link_contact``)."""
+        after = infos[int(round(APPROACH_TIME / dt)):] or infos
+        contact = np.array([info["in_contact"] for info in after])
+        force_error = np.abs(np.array([info["ee_force"] - info["target_force"] for info in after]))
+        return {
+            "circle_error": float(np.mean([info["circle_error"] for info in after])),
+            "force_error": float(np.mean(force_error[contact])) if contact.any() else float("nan"),
+            "in_contact": float(contact.mean()),
+            "link_contact": float(np.mean([info["link_contact"] for info in after])),
+        }
+
+    @classmethod
+    def episode_figures(cls, episodes: dict[str, list[dict[str, Any]]], dt: float) -> dict[str, Any]:
+        """``table_force.png``: the normal force against the target, one line per policy."""
+        from sb3_vic import plots
+
+        target = next(iter(episodes.values()))[0]["target_force"]
+        return {"table_force.png": plots.table_force(episodes, dt, target)}

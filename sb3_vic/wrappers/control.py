@@ -1,29 +1,31 @@
 """The paper's three action parametrisations, each mapping a ``[-1, 1]`` action onto a command.
 
 Every wrapper exposes ``Box(-1, 1, (d,), float32)`` and turns the policy's action into the
-joint-impedance command ``{q_des, kp, kd, tau_ff}`` of an :class:`~sb3_vic.envs.ImpedanceEnv`,
-which evaluates the law at every physics step. Desired positions span the joint ranges:
-``-1`` is the lower limit, ``+1`` the upper one.
+joint-impedance command ``{q_des, kp, kd, tau_ff}`` of the env it wraps (an
+:class:`~sb3_vic.envs.ImpedanceEnv`, or anything whose action space is that ``Dict``), which
+evaluates the law at every physics step. Dimensions and bounds come from the wrapped env's
+command space, so a wrapper in between that narrows it is respected.
 
-The maps run once per env step on 2-14 numbers, so they use plain floats: between PyBullet
-calls, NumPy's per-call cost made the same maps cost about 22 us per env step instead of 7-10 us
-(measured in the env loop on the 2-core CI machine; BENCHMARKS.md).
+Desired positions follow one of three target maps (``target_map``), as Isaac Lab's
+joint-position actions do:
+
+- ``"range"``: ``-1`` is the lower joint limit, ``+1`` the upper one;
+- ``"nominal"``: ``q_nominal + a * target_span``, around the robot's ``nominal_posture``;
+- ``"relative"``: ``q + a * target_span``, around the joint positions measured after the last
+  step (clipped to the joint limits), like robosuite's delta actions.
 """
 
 from __future__ import annotations
 
-import math
-from collections.abc import Sequence
-from typing import ClassVar
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv, all_finite
+from sb3_vic.envs.base import COMMAND_KEY_SET
 
-#: Kd / sqrt(Kp) of the ODRI hopper's default gains (kp 5 Nm/rad, kd 0.1 Nm s/rad)
-DEFAULT_DAMPING = 0.1 / np.sqrt(5.0)
+TARGET_MAPS = ("range", "nominal", "relative")
 
 
 class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
@@ -34,16 +36,21 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
 
     has_position_targets: ClassVar[bool]
 
-    def __init__(self, env: gym.Env, action_dim: int) -> None:
-        if not isinstance(env.unwrapped, ImpedanceEnv):
-            raise TypeError(f"{type(self).__name__} wraps an sb3_vic ImpedanceEnv, got {type(env.unwrapped).__name__}")
+    def __init__(self, env: gym.Env, joints_per_action: int) -> None:
+        space = env.action_space
+        if not (isinstance(space, spaces.Dict) and set(space.spaces) == COMMAND_KEY_SET):
+            raise TypeError(f"{type(self).__name__} wraps an env whose action space is the impedance command "
+                            f"Dict(q_des, kp, kd, tau_ff) of an sb3_vic ImpedanceEnv, got {type(env.unwrapped).__name__}"
+                            f" with action space {space}")
         gym.ActionWrapper.__init__(self, env)
-        self.robot: ImpedanceEnv = env.unwrapped
-        self._targets = list(zip(self.robot.q_low.tolist(), (self.robot.q_high - self.robot.q_low).tolist()))
-        self._zeros = [0.0] * self.robot.n_joints  # the env copies the command: safe to share
-        self.action_space = spaces.Box(-1.0, 1.0, (action_dim,), dtype=np.float32)
+        self.q_low = np.asarray(space["q_des"].low, dtype=np.float64)
+        self.q_high = np.asarray(space["q_des"].high, dtype=np.float64)
+        self.tau_max = np.asarray(space["tau_ff"].high, dtype=np.float64)
+        self.n_joints = self.q_low.shape[0]
+        self._zeros = np.zeros(self.n_joints)  # the env copies the command: safe to share
+        self.action_space = spaces.Box(-1.0, 1.0, (joints_per_action * self.n_joints,), dtype=np.float32)
 
-    def action(self, action: np.ndarray) -> dict[str, Sequence[float]]:
+    def action(self, action: np.ndarray) -> dict[str, np.ndarray]:
         try:
             a = np.asarray(action, dtype=np.float64)
         except (TypeError, ValueError):
@@ -52,24 +59,14 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         if a.shape != self.action_space.shape:
             raise ValueError(f"{type(self).__name__} expects an action of shape {self.action_space.shape}, "
                              f"got shape {a.shape}")
-        if not all_finite(a):
+        if not np.isfinite(a).all():
             raise ValueError(f"{type(self).__name__} got a non-finite action {a}; actions must be finite in [-1, 1]")
-        # clipped with comparisons: 7x faster than min(max()) on plain floats
-        return self.command([1.0 if v > 1.0 else -1.0 if v < -1.0 else v for v in a.tolist()])
+        return self.command(np.clip(a, -1.0, 1.0))
 
-    def command(self, a: list[float]) -> dict[str, Sequence[float]]:
-        """The command for a finite action ``a`` in ``[-1, 1]`` (``action_dim`` floats): each
-        entry ``n_joints`` floats, a list or an array."""
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        """The command for a finite action ``a`` in ``[-1, 1]``, shape ``(action_dim,)``: each
+        entry of shape ``(n_joints,)``."""
         raise NotImplementedError
-
-    def joint_targets(self, a: Sequence[float]) -> list[float]:
-        """Desired joint positions (rad) spanning the joint ranges for ``a`` in ``[-1, 1]^n``."""
-        return _spanning(self._targets, a)
-
-    def target_action(self, q_des: np.ndarray) -> np.ndarray:
-        """The inverse of :meth:`joint_targets`, clipped to ``[-1, 1]``."""
-        robot = self.robot
-        return np.clip(2.0 * (np.asarray(q_des) - robot.q_low) / (robot.q_high - robot.q_low) - 1.0, -1.0, 1.0)
 
 
 class TorqueControl(ImpedanceAction):
@@ -86,20 +83,69 @@ class TorqueControl(ImpedanceAction):
 
     def __init__(self, env: gym.Env) -> None:
         gym.utils.RecordConstructorArgs.__init__(self)
-        super().__init__(env, env.unwrapped.n_joints)
-        self._tau_max = self.robot.tau_max.tolist()
+        super().__init__(env, joints_per_action=1)
 
-    def command(self, a: list[float]) -> dict[str, Sequence[float]]:
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         zeros = self._zeros
-        return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": [v * t for v, t in zip(a, self._tau_max)]}
+        return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": a * self.tau_max}
 
 
-class FixedGainPD(ImpedanceAction):
+class PositionTargets(ImpedanceAction):
+    """Base class of the PD parametrisations: the first ``n_joints`` action entries are targets.
+
+    Args:
+        target_map: ``"range"``, ``"nominal"`` or ``"relative"`` (module docstring).
+        target_span: half-width of the ``"nominal"`` and ``"relative"`` maps, rad, > 0, scalar
+            or per joint; ``"nominal"`` must stay within the joint limits.
+    """
+
+    has_position_targets = True
+
+    def __init__(self, env: gym.Env, joints_per_action: int, target_map: str, target_span: Any) -> None:
+        super().__init__(env, joints_per_action)
+        if target_map not in TARGET_MAPS:
+            raise ValueError(f"target_map must be one of {', '.join(map(repr, TARGET_MAPS))}, got {target_map!r}")
+        self.target_map = target_map
+        n = self.n_joints
+        if target_map == "range":
+            if target_span is not None:
+                raise ValueError(f"target_span is for the 'nominal' and 'relative' target maps; 'range' spans the "
+                                 f"joint limits, got target_span={target_span!r}")
+            self.target_center, self.target_span = (self.q_high + self.q_low) / 2, (self.q_high - self.q_low) / 2
+            return
+        if target_span is None:
+            raise ValueError(f"target_map={target_map!r} needs target_span (rad, > 0, scalar or {n} numbers)")
+        self.target_span = per_joint("target_span", target_span, n, positive=True)
+        if target_map == "nominal":
+            nominal = np.asarray(self.get_wrapper_attr("nominal_posture"), dtype=np.float64)
+            low, high = nominal - self.target_span, nominal + self.target_span
+            if np.any(low < self.q_low - 1e-9) or np.any(high > self.q_high + 1e-9):
+                outside = np.flatnonzero((low < self.q_low - 1e-9) | (high > self.q_high + 1e-9)).tolist()
+                raise ValueError(f"target_span {target_span!r} around the nominal posture {nominal.tolist()} leaves the "
+                                 f"joint limits [{self.q_low.tolist()}, {self.q_high.tolist()}] at joints {outside}")
+            self.target_center = nominal
+
+    def joint_targets(self, a: np.ndarray) -> np.ndarray:
+        """Desired joint positions (rad) for target actions ``a`` in ``[-1, 1]^n``."""
+        if self.target_map == "relative":
+            q = self.get_wrapper_attr("measured_q")
+            return np.clip(q + a * self.target_span, self.q_low, self.q_high)
+        return self.target_center + a * self.target_span
+
+    def target_action(self, q_des: np.ndarray) -> np.ndarray:
+        """The inverse of :meth:`joint_targets` (in the current state), clipped to ``[-1, 1]``."""
+        center = self.get_wrapper_attr("measured_q") if self.target_map == "relative" else self.target_center
+        return np.clip((np.asarray(q_des) - center) / self.target_span, -1.0, 1.0)
+
+
+class FixedGainPD(PositionTargets):
     """Fixed-gain PD: the action is the desired joint positions; ``kp`` and ``kd`` are constant.
 
     Args:
         kp: stiffness, Nm/rad, scalar or per joint; must be > 0.
-        kd: damping, Nm s/rad, scalar or per joint, >= 0; default ``DEFAULT_DAMPING * sqrt(kp)``.
+        kd: damping, Nm s/rad, scalar or per joint, >= 0; default ``damping_ratio * sqrt(kp)``
+            with the robot's ``damping_ratio``.
+        target_map, target_span: see :class:`PositionTargets`.
 
     Example:
         >>> from sb3_vic.envs import HopperEnv
@@ -108,20 +154,21 @@ class FixedGainPD(ImpedanceAction):
         array([0.1, 0.1])
     """
 
-    has_position_targets = True
+    def __init__(self, env: gym.Env, kp: float | np.ndarray, kd: float | np.ndarray | None = None,
+                 target_map: str = "range", target_span: float | np.ndarray | None = None) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, kp=kp, kd=kd, target_map=target_map, target_span=target_span)
+        super().__init__(env, 1, target_map, target_span)
+        n = self.n_joints
+        self.kp = per_joint("kp", kp, n, positive=True)
+        if kd is None:
+            kd = per_joint("damping_ratio", self.get_wrapper_attr("damping_ratio"), n, positive=False) * np.sqrt(self.kp)
+        self.kd = per_joint("kd", kd, n, positive=False)
 
-    def __init__(self, env: gym.Env, kp: float | np.ndarray, kd: float | np.ndarray | None = None) -> None:
-        gym.utils.RecordConstructorArgs.__init__(self, kp=kp, kd=kd)
-        super().__init__(env, env.unwrapped.n_joints)
-        n = self.robot.n_joints
-        self.kp = _per_joint("kp", kp, n, positive=True)
-        self.kd = DEFAULT_DAMPING * np.sqrt(self.kp) if kd is None else _per_joint("kd", kd, n, positive=False)
-
-    def command(self, a: list[float]) -> dict[str, Sequence[float]]:
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         return {"q_des": self.joint_targets(a), "kp": self.kp, "kd": self.kd, "tau_ff": self._zeros}
 
 
-class VariableGainPD(ImpedanceAction):
+class VariableGainPD(PositionTargets):
     """Variable-gain PD: the action is desired positions and one stiffness per joint.
 
     The first ``n`` entries are the targets, the last ``n`` the stiffness, mapped onto
@@ -130,8 +177,10 @@ class VariableGainPD(ImpedanceAction):
 
     Args:
         kp_range: ``(low, high)`` stiffness, Nm/rad, scalars or per joint, ``0 < low < high``.
-        damping: the ratio ``kd / sqrt(kp)``, >= 0, scalar or per joint.
+        damping: the ratio ``kd / sqrt(kp)``, >= 0, scalar or per joint; default the robot's
+            ``damping_ratio``.
         scale: ``"log"`` (default) or ``"linear"``.
+        target_map, target_span: see :class:`PositionTargets`.
 
     Example:
         >>> from sb3_vic.envs import HopperEnv
@@ -140,40 +189,40 @@ class VariableGainPD(ImpedanceAction):
         (4,)
     """
 
-    has_position_targets = True
-
     def __init__(
         self,
         env: gym.Env,
         kp_range: tuple[float, float],
-        damping: float | np.ndarray = DEFAULT_DAMPING,
+        damping: float | np.ndarray | None = None,
         scale: str = "log",
+        target_map: str = "range",
+        target_span: float | np.ndarray | None = None,
     ) -> None:
-        gym.utils.RecordConstructorArgs.__init__(self, kp_range=kp_range, damping=damping, scale=scale)
-        n = env.unwrapped.n_joints
-        super().__init__(env, 2 * n)
+        gym.utils.RecordConstructorArgs.__init__(self, kp_range=kp_range, damping=damping, scale=scale,
+                                                 target_map=target_map, target_span=target_span)
+        super().__init__(env, 2, target_map, target_span)
+        n = self.n_joints
         try:
             low, high = kp_range
         except (TypeError, ValueError):
             raise ValueError(f"kp_range must be a pair (low, high), got {kp_range!r}") from None
-        self.kp_low = _per_joint("kp_range low", low, n, positive=True)
-        self.kp_high = _per_joint("kp_range high", high, n, positive=True)
+        self.kp_low = per_joint("kp_range low", low, n, positive=True)
+        self.kp_high = per_joint("kp_range high", high, n, positive=True)
         if np.any(self.kp_low >= self.kp_high):
             raise ValueError(f"kp_range must have low < high, got {kp_range!r}")
-        self.damping = _per_joint("damping", damping, n, positive=False)
+        if damping is None:
+            damping = self.get_wrapper_attr("damping_ratio")
+        self.damping = per_joint("damping", damping, n, positive=False)
         if scale not in ("log", "linear"):
             raise ValueError(f"scale must be 'log' or 'linear', got {scale!r}")
         self.scale = scale
-        # per joint: low and high / low (log) or high - low (linear)
-        spread = self.kp_high / self.kp_low if scale == "log" else self.kp_high - self.kp_low
-        self._gains = list(zip(self.kp_low.tolist(), spread.tolist()))
-        self._damping = self.damping.tolist()
 
-    def stiffness(self, a: Sequence[float]) -> list[float]:
+    def stiffness(self, a: np.ndarray) -> np.ndarray:
         """Stiffness (Nm/rad) for gain actions ``a`` in ``[-1, 1]^n``."""
+        u = 0.5 * (np.asarray(a) + 1.0)
         if self.scale == "log":
-            return [low * ratio ** (0.5 * (v + 1.0)) for (low, ratio), v in zip(self._gains, a)]
-        return _spanning(self._gains, a)
+            return self.kp_low * (self.kp_high / self.kp_low) ** u
+        return self.kp_low + u * (self.kp_high - self.kp_low)
 
     def stiffness_action(self, kp: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
@@ -184,19 +233,13 @@ class VariableGainPD(ImpedanceAction):
             u = (kp - self.kp_low) / (self.kp_high - self.kp_low)
         return 2.0 * u - 1.0
 
-    def command(self, a: list[float]) -> dict[str, Sequence[float]]:
-        n = self.robot.n_joints
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        n = self.n_joints
         kp = self.stiffness(a[n:])
-        kd = [d * math.sqrt(k) for d, k in zip(self._damping, kp)]
-        return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": kd, "tau_ff": self._zeros}
+        return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": self._zeros}
 
 
-def _spanning(ranges: Sequence[tuple[float, float]], a: Sequence[float]) -> list[float]:
-    """``low + (v + 1) / 2 * span`` for each ``(low, span)`` of ``ranges`` and ``v`` of ``a`` in ``[-1, 1]``."""
-    return [low + 0.5 * (v + 1.0) * span for (low, span), v in zip(ranges, a)]
-
-
-def _per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
+def per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
     """``value`` broadcast to shape ``(n,)``; ValueError unless finite and > 0 (or >= 0)."""
     try:
         array = np.broadcast_to(np.asarray(value, dtype=np.float64), (n,)).copy()

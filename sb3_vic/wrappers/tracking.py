@@ -6,6 +6,7 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+from stable_baselines3.common.env_util import unwrap_wrapper
 
 from sb3_vic.wrappers.control import ImpedanceAction
 
@@ -30,7 +31,7 @@ class TrajectoryTrackingReward(gym.Wrapper, gym.utils.RecordConstructorArgs):
     def __init__(self, env: gym.Env, k: float) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, k=k)
         gym.Wrapper.__init__(self, env)
-        control = _find_parametrisation(env)
+        control = unwrap_wrapper(env, ImpedanceAction)
         if control is None or not control.has_position_targets:
             name = "no parametrisation" if control is None else type(control).__name__
             raise TypeError(f"TrajectoryTrackingReward needs desired positions (FixedGainPD or VariableGainPD), "
@@ -45,10 +46,3 @@ class TrajectoryTrackingReward(gym.Wrapper, gym.utils.RecordConstructorArgs):
         info["reward_terms"]["tracking"] = tracking
         return obs, float(reward) + tracking, terminated, truncated, info
 
-
-def _find_parametrisation(env: gym.Env) -> ImpedanceAction | None:
-    while isinstance(env, gym.Wrapper):
-        if isinstance(env, ImpedanceAction):
-            return env
-        env = env.env
-    return None

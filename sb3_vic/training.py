@@ -1,0 +1,329 @@
+"""Training as a library: resolve a run's config, build the learner, train into a run folder.
+
+:func:`run_config` turns an algorithm, an id and overrides into the config a run records;
+:func:`train` runs it in a run folder (:mod:`sb3_vic.runs`), with periodic evaluation,
+TensorBoard logging, periodic atomic checkpoints and a clean stop on SIGINT or SIGTERM.
+``python -m sb3_vic.train`` (:mod:`sb3_vic.train`) is the command line over these functions;
+``evaluate``, ``sweep`` and the benchmarks import them from here.
+"""
+
+from __future__ import annotations
+
+import difflib
+import inspect
+import signal
+import threading
+from contextlib import closing
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from sb3_contrib import TQC, CrossQ
+from stable_baselines3 import DDPG, SAC, TD3
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList, EvalCallback
+from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.logger import CSVOutputFormat, Logger, TensorBoardOutputFormat
+from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+
+import sb3_vic
+from sb3_vic import runs
+from sb3_vic.callbacks import ImpedanceFigureCallback, ImpedanceLoggerCallback
+from sb3_vic.config import ALGOS, ConfigError, entry_for, load_config, packaged_config, parse_value
+from sb3_vic.policies import MlpPolicy
+from sb3_vic.registration import NAMESPACE, registered_ids, robot_class, variant_of
+
+BACKENDS = ("sb3", "sbx")
+NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
+SB3_CLASSES: dict[str, type[OffPolicyAlgorithm]] = {"ddpg": DDPG, "td3": TD3, "sac": SAC, "tqc": TQC, "crossq": CrossQ}
+#: rl_zoo3 keys that name Python objects to import (wrappers, callbacks) or stack frames
+ZOO_KEYS_NOT_SUPPORTED = ("env_wrapper", "vec_env_wrapper", "callback", "frame_stack")
+#: zoo keys that sb3_vic.train reads itself; the rest go to the algorithm's constructor
+ZOO_KEYS = ("n_timesteps", "noise_type", "noise_std", "normalize", "n_envs")
+
+
+@dataclass(frozen=True)
+class TrainOptions:
+    """How :func:`train` runs, apart from the config it records.
+
+    Args:
+        eval_freq: evaluate every N env steps (-1: never).
+        eval_episodes: deterministic episodes per evaluation, >= 1.
+        checkpoint_freq: save a checkpoint every N env steps (-1: only on a signal).
+        progress_bar: show SB3's progress bar.
+        device: torch device of the learner ("auto", "cpu", "cuda", ...).
+    """
+
+    eval_freq: int = 10000
+    eval_episodes: int = 5
+    checkpoint_freq: int = 10000
+    progress_bar: bool = True
+    device: str = "auto"
+
+
+def algo_class(algo: str, backend: str = "sb3") -> type[BaseAlgorithm]:
+    """SB3's or sb3_contrib's (PyTorch) or SBX's (JAX, ``pip install "sb3_vic[sbx]"``) class for ``algo``."""
+    if algo not in ALGOS:
+        raise ConfigError(f"unknown algorithm {algo!r}; choose one of {', '.join(ALGOS)}")
+    if backend not in BACKENDS:
+        raise ConfigError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+    if backend == "sbx":
+        try:
+            import sbx
+        except ImportError:
+            raise ConfigError('--backend sbx needs SBX and JAX: pip install "sb3_vic[sbx]"') from None
+        return {"ddpg": sbx.DDPG, "td3": sbx.TD3, "sac": sbx.SAC, "tqc": sbx.TQC, "crossq": sbx.CrossQ}[algo]
+    return SB3_CLASSES[algo]
+
+
+def default_algo(env_id: str) -> tuple[str, str]:
+    """The recommended learner of ``env_id``'s robot and the reason, e.g. ``("td3", "the default for Hopper")``."""
+    task = variant_of(env_id)[0]
+    return robot_class(env_id).default_algo, f"the default for {task}"
+
+
+def resolve_env_id(name: str) -> str:
+    """The registered id for ``name`` (the ``sb3_vic/`` prefix may be left out)."""
+    known = registered_ids()
+    candidate = name if "/" in name else f"{NAMESPACE}/{name}"
+    if candidate in known:
+        return candidate
+    close = difflib.get_close_matches(candidate, known, n=3, cutoff=0.5)
+    hint = f"; close matches: {', '.join(close)}" if close else f"; known ids: {', '.join(known)}"
+    raise ConfigError(f"unknown env id {name!r}{hint}")
+
+
+def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = None,
+               overrides: dict[str, Any] | None = None, env_kwargs: dict[str, Any] | None = None,
+               backend: str = "sb3") -> dict[str, Any]:
+    """The config :func:`train` runs: the id's entry of ``conf_file`` (default: the packaged
+    zoo config) with ``overrides``; raises ConfigError on an unknown algo, backend or id."""
+    algo_class(algo, backend)  # known, and SBX installed?
+    env_id = resolve_env_id(env)
+    path = Path(conf_file) if conf_file else packaged_config(algo)
+    hyperparams = {**entry_for(load_config(path), env_id, path), **(overrides or {})}
+    n_timesteps = hyperparams["n_timesteps"]
+    if isinstance(n_timesteps, bool) or not isinstance(n_timesteps, (int, float)) or n_timesteps < 1:
+        raise ConfigError(f"n_timesteps must be a positive number, got {n_timesteps!r}")
+    return {"algo": algo, "backend": backend, "env_id": env_id, "seed": seed, "conf_file": str(path),
+            "env_kwargs": dict(env_kwargs or {}), "hyperparams": hyperparams, "sb3_vic_version": sb3_vic.__version__}
+
+
+def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:
+    """Turn an rl_zoo3 entry into the algorithm's constructor kwargs (no code is executed)."""
+    unsupported = [key for key in ZOO_KEYS_NOT_SUPPORTED if key in hyperparams]
+    if unsupported:
+        raise ConfigError(f"sb3_vic.train does not support rl_zoo3's {', '.join(unsupported)}: it builds the env "
+                          "from its id and imports nothing a config names; drop the key, or train with rl_zoo3")
+    kwargs = {k: v for k, v in hyperparams.items() if k not in ZOO_KEYS}
+    kwargs.setdefault("policy", "MlpPolicy")
+    if isinstance(kwargs.get("policy_kwargs"), str):
+        kwargs["policy_kwargs"] = parse_value(kwargs["policy_kwargs"])
+    if isinstance(kwargs.get("train_freq"), list):
+        kwargs["train_freq"] = tuple(kwargs["train_freq"])
+    noise_type = hyperparams.get("noise_type")
+    if noise_type is not None:
+        if noise_type not in NOISE_TYPES:
+            raise ConfigError(f"unknown noise_type {noise_type!r}; choose one of {', '.join(NOISE_TYPES)}")
+        std = float(hyperparams.get("noise_std", 0.1))
+        kwargs["action_noise"] = NOISE_TYPES[noise_type](np.zeros(n_actions), std * np.ones(n_actions))
+    return kwargs
+
+
+def with_fast_implementations(kwargs: dict[str, Any], algo: str = "td3") -> dict[str, Any]:
+    """SB3 constructor ``kwargs`` with two implementations that give the same updates bit for
+    bit and are faster on CPU (each about 1.03-1.09x per TD3 training step with [64, 64]
+    networks here; BENCHMARKS.md):
+
+    - for TD3 and DDPG, :class:`sb3_vic.policies.MlpPolicy` for SB3's ``"MlpPolicy"``: a cheaper
+      train/eval switch;
+    - PyTorch's multi-tensor ("foreach") Adam, which on CPU otherwise updates one tensor at a
+      time, unless ``policy_kwargs`` choose their own optimizer or set ``foreach`` or ``fused``.
+    """
+    kwargs = dict(kwargs)
+    if kwargs.get("policy") == "MlpPolicy" and algo in ("td3", "ddpg"):
+        kwargs["policy"] = MlpPolicy
+    policy_kwargs = dict(kwargs.get("policy_kwargs") or {})
+    optimizer_kwargs = policy_kwargs.get("optimizer_kwargs") or {}
+    if "optimizer_class" not in policy_kwargs and not {"foreach", "fused"} & set(optimizer_kwargs):
+        policy_kwargs["optimizer_kwargs"] = {"foreach": True, **optimizer_kwargs}
+    kwargs["policy_kwargs"] = policy_kwargs
+    return kwargs
+
+
+def check_hyperparameters(algo: type[BaseAlgorithm], kwargs: dict[str, Any]) -> None:
+    """ConfigError for a hyperparameter ``algo`` does not take, or optimizer options torch refuses."""
+    accepted = {name for name in inspect.signature(algo.__init__).parameters if not name.startswith("_")} - {
+        "self", "env", "seed", "device", "verbose"}
+    unknown = sorted(set(kwargs) - accepted)
+    if unknown:
+        raise ConfigError(f"the hyperparameters do not build a {algo.__name__} model: unknown "
+                          f"{', '.join(map(repr, unknown))}; it takes {', '.join(sorted(accepted))}")
+    policy_kwargs = kwargs.get("policy_kwargs") or {}
+    optimizer_kwargs = policy_kwargs.get("optimizer_kwargs") or {}
+    optimizer = policy_kwargs.get("optimizer_class", torch.optim.Adam)
+    if optimizer_kwargs and isinstance(optimizer, type) and issubclass(optimizer, torch.optim.Optimizer):
+        try:
+            optimizer([torch.zeros(1, requires_grad=True)], **optimizer_kwargs)
+        except (TypeError, ValueError, RuntimeError) as error:
+            raise ConfigError(f"the hyperparameters do not build a {algo.__name__} model: "
+                              f"optimizer_kwargs {optimizer_kwargs}: {error}") from None
+
+
+def new_model(config: dict[str, Any], env: VecEnv, device: str = "auto") -> BaseAlgorithm:
+    """The untrained algorithm ``config`` describes, on ``env`` (with the fast implementations on SB3).
+
+    A hyperparameter the algorithm does not take, optimizer options torch refuses, or a value
+    SB3 rejects with ValueError raise ConfigError; any other error is a bug and stays a traceback."""
+    backend = config.get("backend", "sb3")
+    algo = algo_class(config["algo"], backend)
+    kwargs = algo_kwargs(config["hyperparams"], env.action_space.shape[0])
+    if backend == "sb3":
+        kwargs = with_fast_implementations(kwargs, config["algo"])
+    check_hyperparameters(algo, kwargs)
+    try:
+        return algo(env=env, seed=config["seed"], device=device, verbose=0, **kwargs)
+    except ValueError as error:
+        raise ConfigError(f"the hyperparameters do not build a {config['algo']} model: {error}") from error
+
+
+def make_envs(config: dict[str, Any], seed: int, n_envs: int) -> VecEnv:
+    return make_vec_env(config["env_id"], n_envs=n_envs, seed=seed, env_kwargs=config["env_kwargs"])
+
+
+class StopOnSignal(BaseCallback):
+    """Ends ``learn`` cleanly at the next env step after SIGINT or SIGTERM."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.signal: int | None = None
+
+    def handle(self, signum: int, frame: Any) -> None:
+        self.signal = signum
+
+    def _on_step(self) -> bool:
+        return self.signal is None
+
+
+class PeriodicCheckpoint(BaseCallback):
+    """Saves a checkpoint (:func:`save_checkpoint`) each time training passes a multiple of ``every`` env steps."""
+
+    def __init__(self, run_dir: Path, every: int) -> None:
+        super().__init__()
+        self.run_dir, self.every = run_dir, every
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps // self.every > (self.num_timesteps - self.training_env.num_envs) // self.every:
+            save_checkpoint(self.model, self.run_dir)
+        return True
+
+
+def save_checkpoint(model: OffPolicyAlgorithm, run_dir: Path) -> Path:
+    """Model, replay buffer and normalisation statistics in ``run_dir/checkpoint/step_<N>/``.
+
+    Each file is written atomically and the model last, so a folder with a model is complete;
+    older checkpoints are removed only once the new one is. Returns the new folder."""
+    folder = runs.new_checkpoint_folder(run_dir, model.num_timesteps)
+    runs.atomic_save(folder / "replay_buffer.pkl", model.save_replay_buffer)
+    vec_normalize = model.get_vec_normalize_env()
+    if vec_normalize is not None:
+        runs.atomic_save(folder / "vecnormalize.pkl", lambda p: vec_normalize.save(str(p)))
+    runs.atomic_save(folder / runs.CHECKPOINT_MODEL, model.save)
+    runs.drop_older_checkpoints(run_dir, keep=folder)
+    return folder
+
+
+def train(config: dict[str, Any], run_dir: Path, options: TrainOptions = TrainOptions(), resume: bool = False) -> bool:
+    """Run (or, with ``resume``, continue from its latest checkpoint) the training ``config`` describes in ``run_dir``.
+
+    Returns True when it ran to ``n_timesteps``; False when a signal stopped it, after it
+    saved a checkpoint that ``resume=True`` continues from. A new run raises
+    :class:`~sb3_vic.runs.RunFolderTaken`, before writing anything, if ``run_dir`` already holds a run.
+    """
+    n_envs = int(config["hyperparams"].get("n_envs", 1))
+    with closing(make_envs(config, config["seed"], n_envs)) as env, \
+            closing(make_envs(config, config["seed"] + 1000, 1)) as eval_env:  # closed on errors too
+        return _learn(config, run_dir, env, eval_env, options, resume)
+
+
+def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv, options: TrainOptions,
+           resume: bool) -> bool:
+    """:func:`train`'s work, on its envs."""
+    hyperparams = config["hyperparams"]
+    checkpoint = runs.latest_checkpoint(run_dir) if resume else None
+    if resume and checkpoint is None:
+        raise ConfigError(f"{run_dir} has no checkpoint to resume from")
+    if hyperparams.get("normalize"):
+        if checkpoint is not None:
+            env = VecNormalize.load(str(checkpoint / "vecnormalize.pkl"), env)
+        else:
+            normalize_kwargs = hyperparams["normalize"] if isinstance(hyperparams["normalize"], dict) else {}
+            env = VecNormalize(env, **normalize_kwargs)
+        eval_env = VecNormalize(eval_env, training=False, norm_reward=False)
+    if checkpoint is not None:
+        algo = algo_class(config["algo"], config.get("backend", "sb3"))
+        model = algo.load(checkpoint / runs.CHECKPOINT_MODEL, env=env, device=options.device)
+        model.load_replay_buffer(checkpoint / "replay_buffer.pkl")
+    else:
+        model = new_model(config, env, options.device)
+        runs.claim(run_dir, config)  # only once the model builds: no empty run folders
+    segment = len(list(run_dir.glob("progress*.csv")))
+    csv_name = "progress.csv" if segment == 0 else f"progress_{segment + 1}.csv"  # earlier segments are kept
+    model.set_logger(Logger(str(run_dir), [CSVOutputFormat(str(run_dir / csv_name)),
+                                           TensorBoardOutputFormat(str(run_dir))]))
+
+    stop = StopOnSignal()
+    callbacks: list[BaseCallback] = [ImpedanceLoggerCallback(), stop]
+    if options.checkpoint_freq > 0:
+        callbacks.append(PeriodicCheckpoint(run_dir, options.checkpoint_freq))
+    if options.eval_freq > 0:
+        figures = ImpedanceFigureCallback(config["env_id"], config["env_kwargs"], seed=config["seed"] + 2000)
+        evaluation = EvalCallback(eval_env, n_eval_episodes=options.eval_episodes,
+                                  eval_freq=max(options.eval_freq // env.num_envs, 1), log_path=str(run_dir),
+                                  best_model_save_path=str(run_dir), verbose=0, callback_after_eval=figures)
+        if checkpoint is not None and (run_dir / "evaluations.npz").exists():
+            _restore_evaluations(evaluation, run_dir / "evaluations.npz", model.num_timesteps)
+        callbacks.append(evaluation)
+    previous = {}
+    if threading.current_thread() is threading.main_thread():  # only the main thread may set signal handlers
+        previous = {sig: signal.signal(sig, stop.handle) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        model.learn(int(hyperparams["n_timesteps"]) - model.num_timesteps, callback=CallbackList(callbacks),
+                    progress_bar=options.progress_bar, reset_num_timesteps=checkpoint is None)
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+    finished = stop.signal is None
+    if finished:
+        runs.atomic_save(run_dir / "final_model.zip", model.save)
+        if isinstance(env, VecNormalize):
+            runs.atomic_save(run_dir / "vecnormalize.pkl", lambda p: env.save(str(p)))
+    else:
+        save_checkpoint(model, run_dir)
+    return finished
+
+
+def _restore_evaluations(callback: EvalCallback, path: Path, up_to: int) -> None:
+    """Give a resumed run's EvalCallback the evaluations saved up to its checkpoint's ``up_to`` env steps
+    (a run killed after its checkpoint may have saved later ones, which it now makes again)."""
+    saved = np.load(path)
+    keep = saved["timesteps"] <= up_to
+    callback.evaluations_timesteps = saved["timesteps"][keep].tolist()
+    callback.evaluations_results = saved["results"][keep].tolist()
+    callback.evaluations_length = saved["ep_lengths"][keep].tolist()
+    if keep.any():
+        callback.best_mean_reward = float(np.max(np.mean(saved["results"][keep], axis=1)))
+
+
+def load_resumable(run_dir: Path) -> dict[str, Any]:
+    """The config of an interrupted run, checking it has a complete checkpoint."""
+    config = runs.read_run_config(run_dir)
+    if runs.latest_checkpoint(run_dir) is None:
+        done = " (it finished)" if (run_dir / "final_model.zip").exists() else ""
+        raise ConfigError(f"{run_dir} has no checkpoint to resume from{done}")
+    resolve_env_id(config["env_id"])
+    return config

@@ -1,0 +1,94 @@
+"""The three target maps of the PD parametrisations, and the command-space check of every wrapper."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from sb3_vic.envs import HopperEnv, KukaCircleEnv
+from sb3_vic.wrappers import FixedGainPD, TorqueControl, VariableGainPD
+
+
+@pytest.mark.parametrize("control", [FixedGainPD, VariableGainPD])
+def test_nominal_map_is_the_posture_plus_a_scaled_span(control):
+    env = KukaCircleEnv()
+    kwargs = {"kp": 100.0} if control is FixedGainPD else {"kp_range": (10.0, 100.0)}
+    wrapped = control(env, target_map="nominal", target_span=0.5, **kwargs)
+    n = env.n_joints
+    for a in (-1.0, 0.0, 0.4, 1.0):
+        action = np.full(wrapped.action_space.shape, a)
+        np.testing.assert_allclose(wrapped.action(action)["q_des"], np.array(env.nominal_posture) + 0.5 * a)
+    per_joint = control(env, target_map="nominal", target_span=np.linspace(0.1, 0.7, n), **kwargs)
+    np.testing.assert_allclose(per_joint.action(np.ones(per_joint.action_space.shape))["q_des"],
+                               np.array(env.nominal_posture) + np.linspace(0.1, 0.7, n))
+    env.close()
+
+
+def test_relative_map_moves_from_the_measured_position_and_stays_within_the_limits(hopper):
+    env = FixedGainPD(hopper, kp=5.0, target_map="relative", target_span=0.2)
+    hopper.step({"q_des": np.zeros(2), "kp": np.full(2, 5.0), "kd": np.full(2, 0.1), "tau_ff": np.zeros(2)})
+    q = hopper.joint_state()[0]
+    np.testing.assert_allclose(env.action(np.array([0.5, -1.0]))["q_des"], q + [0.1, -0.2])
+    np.testing.assert_allclose(env.action(np.zeros(2))["q_des"], q)  # a = 0 holds the posture
+    wide = FixedGainPD(hopper, kp=5.0, target_map="relative", target_span=5.0)
+    np.testing.assert_allclose(wide.action(np.array([1.0, -1.0]))["q_des"], [1.2, -2.4])  # clipped to the limits
+    np.testing.assert_allclose(env.target_action(q + [0.1, -0.2]), [0.5, -1.0])
+
+
+def test_range_map_is_the_default_and_spans_the_joint_limits(hopper):
+    env = VariableGainPD(hopper, kp_range=(0.5, 10.0))
+    assert env.target_map == "range"
+    np.testing.assert_allclose(env.action(np.array([-1.0, 1.0, 0.0, 0.0]))["q_des"], [-1.2, 2.4])
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"target_map": "absolute"}, "target_map must be one of 'range', 'nominal', 'relative', got 'absolute'"),
+    ({"target_map": "nominal", "target_span": 1.0}, r"target_span 1.0 around the nominal posture .* leaves the "
+                                                    r"joint limits .* at joints \[0\]"),
+    ({"target_map": "relative", "target_span": 0.0}, "target_span must be finite and > 0"),
+    ({"target_map": "relative", "target_span": -0.1}, "target_span must be finite and > 0"),
+    ({"target_map": "nominal"}, "target_map='nominal' needs target_span"),
+    ({"target_span": 0.3}, "target_span is for the 'nominal' and 'relative' target maps"),
+])
+def test_bad_target_maps_are_one_line_value_errors(hopper, kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        FixedGainPD(hopper, kp=5.0, **kwargs)
+
+
+def test_every_id_takes_the_target_map_and_torque_refuses_it():
+    env = gym.make("sb3_vic/Hopper-VariableGain-Tracking-v0", target_map="relative", target_span=0.3)
+    env.reset(seed=0)
+    q = env.unwrapped.measured_q
+    info = env.step(np.zeros(4))[4]
+    np.testing.assert_allclose(info["q_des"], q)
+    with pytest.raises(ValueError, match="unknown kwarg 'target_map' .*TorqueControl has no position targets"):
+        gym.make("sb3_vic/Hopper-Torque-v0", target_map="relative", target_span=0.1)
+
+
+def test_wrappers_refuse_an_env_without_the_impedance_command_naming_what_they_got():
+    for make in (TorqueControl, lambda env: FixedGainPD(env, kp=1.0), lambda env: VariableGainPD(env, (1, 2))):
+        with pytest.raises(TypeError, match=r"impedance command Dict\(q_des, kp, kd, tau_ff\).*got PendulumEnv "
+                                            r"with action space Box\(-2.0, 2.0, \(1,\), float32\)"):
+            make(gym.make("Pendulum-v1"))
+
+
+class NarrowerTargets(gym.ActionWrapper):
+    """A wrapper in between that halves the target range and the torque limit of the command space."""
+
+    def __init__(self, env):
+        super().__init__(env)
+        space = env.action_space
+        self.action_space = gym.spaces.Dict({**space.spaces,
+                                             "q_des": gym.spaces.Box(space["q_des"].low / 2, space["q_des"].high / 2,
+                                                                     dtype=np.float64),
+                                             "tau_ff": gym.spaces.Box(-space["tau_ff"].high / 2,
+                                                                      space["tau_ff"].high / 2, dtype=np.float64)})
+
+    def action(self, action):
+        return action
+
+
+def test_wrappers_take_bounds_from_the_command_space_so_a_wrapper_in_between_counts():
+    hopper = HopperEnv()
+    np.testing.assert_allclose(FixedGainPD(NarrowerTargets(hopper), kp=5.0).action(np.ones(2))["q_des"], [0.6, 1.2])
+    np.testing.assert_allclose(TorqueControl(NarrowerTargets(hopper)).action(np.ones(2))["tau_ff"], [1.25, 1.25])
+    hopper.close()
