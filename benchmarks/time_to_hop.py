@@ -1,8 +1,8 @@
 """Wall-clock time and env steps until a TD3 Hopper-VariableGain run first hops: ``python benchmarks/time_to_hop.py``.
 
 "First hops" means: a deterministic evaluation episode (env seed 1000, ground moving) has at
-least two hops (flights of 0.1 s or more, ``sb3_vic.evaluation.hop_metrics``) whose mean jump
-height is at least ``MIN_JUMP_HEIGHT`` (a freshly initialised policy can bounce, not hop). The check runs
+least two hops (flights of 0.1 s or more) whose mean jump height is at least 0.1 m: the
+hopper's ``solved_criteria`` (a freshly initialised policy can bounce, not hop). The check runs
 every ``--check-every`` env steps; its own time counts. Each seed trains in its own process
 with one torch thread, ``--workers`` side by side, with the packaged zoo config (plus any
 ``--hyperparams`` and ``--env-kwargs``), and stops at the first hop or at ``--max-steps``.
@@ -19,7 +19,6 @@ from typing import Any
 import numpy as np
 
 ENV_ID = "sb3_vic/Hopper-VariableGain-v0"
-MIN_JUMP_HEIGHT = 0.1  # m, the base's apex over the stretched standing height
 
 
 def time_to_hop(seed: int, hyperparams: list[str], env_kwargs: list[str], max_steps: int, check_every: int,
@@ -27,14 +26,13 @@ def time_to_hop(seed: int, hyperparams: list[str], env_kwargs: list[str], max_st
     import torch
     from stable_baselines3.common.callbacks import BaseCallback
 
+    from sb3_vic.config import parse_key_values
     from sb3_vic.evaluation import episode_metrics, rollout
-    from sb3_vic.train import build_parser, make_envs, new_model, resolve_config
+    from sb3_vic.training import make_envs, new_model, run_config
 
     torch.set_num_threads(1)
-    args = build_parser().parse_args(["--algo", "td3", "--env", ENV_ID, "--seed", str(seed), "--backend", backend,
-                                      *(["--hyperparams", *hyperparams] if hyperparams else []),
-                                      *(["--env-kwargs", *env_kwargs] if env_kwargs else [])])
-    config = resolve_config(args)
+    config = run_config("td3", ENV_ID, seed, overrides=parse_key_values(hyperparams, "--hyperparams"),
+                        env_kwargs=parse_key_values(env_kwargs, "--env-kwargs"), backend=backend)
     env = make_envs(config, seed, int(config["hyperparams"].get("n_envs", 1)))
     model = new_model(config, env, device="cpu")
 
@@ -45,7 +43,7 @@ def time_to_hop(seed: int, hyperparams: list[str], env_kwargs: list[str], max_st
             if self.num_timesteps % check_every:
                 return True
             metrics = episode_metrics(rollout(self.model, ENV_ID, seed=1000, env_kwargs=config["env_kwargs"]))
-            if metrics["hops"] >= 2 and metrics["jump_height_mean"] >= MIN_JUMP_HEIGHT:
+            if metrics["solved"]:  # HopperEnv.solved_criteria: two hops, 0.1 m on average
                 self.hopped_at = self.num_timesteps
                 return False
             return True

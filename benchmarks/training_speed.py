@@ -84,7 +84,7 @@ def direct_fps(env: str, steps: int, backend: str) -> float:
     from stable_baselines3.common.noise import NormalActionNoise
 
     import sb3_vic  # noqa: F401
-    from sb3_vic.train import with_fast_implementations
+    from sb3_vic.training import with_fast_implementations
 
     policy = {"policy": "MlpPolicy", "policy_kwargs": {"net_arch": [64, 64]}}
     if backend == "sbx":

@@ -1,16 +1,21 @@
-"""Deterministic rollouts of a trained model and what they measure: the return, each reward term and the robot's metrics."""
+"""Deterministic rollouts of a trained model and what they measure: the return, each term and the robot's metrics."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 from stable_baselines3.common.base_class import BaseAlgorithm
-from stable_baselines3.common.vec_env import VecNormalize
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
+from sb3_vic import runs
+from sb3_vic.algos import algo_class
+from sb3_vic.config import ConfigError
 from sb3_vic.envs import ImpedanceEnv
+from sb3_vic.registration import resolve_env_id, robot_class, variant_of
 
 
 @dataclass
@@ -52,3 +57,65 @@ def episode_metrics(episode: Episode) -> dict[str, float]:
         metrics[f"term/{name}"] = float(sum(info["reward_terms"][name] for info in episode.infos))
     robot_metrics = episode.robot.episode_metrics(episode.infos, episode.dt)
     return {**metrics, **robot_metrics, "solved": float(episode.robot.solved(robot_metrics))}
+
+
+def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
+                ) -> tuple[BaseAlgorithm, str, dict[str, Any], VecNormalize | None]:
+    """The model, its env id and kwargs (from the run's config.yml unless given), and its VecNormalize."""
+    config = run_config_of(model_path)
+    env_id = evaluation_env_id(model_path, env_id, config)
+    kwargs = {**config.get("env_kwargs", {}), **env_kwargs}
+    model = algo_class(config.get("algo", "td3"), config.get("backend", "sb3")).load(model_path, device="cpu")
+    normalizer = None
+    stats = model_path.parent / "vecnormalize.pkl"
+    if stats.is_file():
+        normalizer = VecNormalize.load(str(stats), DummyVecEnv([lambda: gym.make(env_id, **kwargs)]))
+        normalizer.training = False
+    return model, env_id, kwargs, normalizer
+
+
+def run_config_of(model_path: Path) -> dict[str, Any]:
+    """The ``config.yml`` of the run that saved ``model_path`` (:func:`sb3_vic.runs.run_folder_of`), or {}."""
+    if not model_path.is_file():
+        raise ConfigError(f"no model file at {model_path}")
+    run_dir = runs.run_folder_of(model_path)
+    return runs.read_run_config(run_dir) if run_dir else {}
+
+
+def evaluation_env_id(model_path: Path, env_id: str | None, config: dict[str, Any]) -> str:
+    """The id to evaluate ``model_path`` on: ``env_id``, checked against its run's ``config``, or the run's."""
+    if env_id is None and "env_id" not in config:
+        raise ConfigError(f"no config.yml beside {model_path}: pass --env")
+    env_id = resolve_env_id(env_id or config["env_id"])
+    if "env_id" in config:
+        _check_same_robot_and_control(model_path, resolve_env_id(config["env_id"]), env_id)
+    return env_id
+
+
+def _check_same_robot_and_control(model_path: Path, trained_on: str, env_id: str) -> None:
+    """ConfigError unless ``env_id`` has the robot and parametrisation of ``trained_on``.
+
+    Other tasks of the same robot (another uncertainty, the tracking reward) are fine: testing a
+    policy under conditions it was not trained on is the point of the paper's robustness tests.
+    A policy of another parametrisation has matching shapes but means something else (torques
+    read as targets), so SB3 would run it without complaint."""
+    (_, control, _), (_, other_control, _) = variant_of(trained_on), variant_of(env_id)
+    robot, other_robot = robot_class(trained_on), robot_class(env_id)
+    if robot is not other_robot or control != other_control:
+        raise ConfigError(f"{model_path} was trained on {trained_on} ({control} control of the "
+                          f"{robot.__name__}); {env_id} is {other_control} control of the "
+                          f"{other_robot.__name__}: pick an id with the same robot and control")
+
+
+def evaluate_model(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any], seeds: list[int],
+                   video: bool = False) -> tuple[str, list[Episode]]:
+    """The env id and the episodes of one model on ``seeds`` (frames recorded for the first if ``video``)."""
+    model, env_id, kwargs, normalizer = load_policy(model_path, env_id, env_kwargs)
+    episodes = [rollout(model, env_id, seed, kwargs, normalizer, render=video and i == 0)
+                for i, seed in enumerate(seeds)]
+    return env_id, episodes
+
+
+def summary(rows: list[dict[str, float]]) -> dict[str, float]:
+    """Mean of each metric over the episodes' metrics (NaNs ignored)."""
+    return {key: float(np.nanmean([row[key] for row in rows])) for key in rows[0]}

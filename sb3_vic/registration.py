@@ -10,6 +10,7 @@ so ``gym.make(id).spec.to_json()`` round-trips.
 
 from __future__ import annotations
 
+import difflib
 import inspect
 import sys
 from dataclasses import dataclass, field
@@ -19,6 +20,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from sb3_vic.config import ConfigError
 from sb3_vic.envs import HopperEnv, ImpedanceEnv, KukaCircleEnv
 from sb3_vic.envs.base import ROBOT_PIECES
 from sb3_vic.wrappers import FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
@@ -106,7 +108,8 @@ def _variants(task: str) -> list[tuple[str, str, bool]]:
     """Every (task, control, tracking) that ``task`` gets an id for."""
     return [(task, control, tracking)
             for control, control_class in CONTROLS.items()
-            for tracking in ((False, True) if TASKS[task].tracking and control_class.has_position_targets else (False,))]
+            for tracking in ((False, True) if TASKS[task].tracking and control_class.has_position_targets
+                             else (False,))]
 
 
 def registered_ids() -> list[str]:
@@ -117,6 +120,17 @@ def registered_ids() -> list[str]:
 def variant_of(id_: str) -> tuple[str, str, bool]:
     """``(task, control, tracking)`` of a registered id; KeyError for any other id."""
     return {env_id(*variant): variant for task in TASKS for variant in _variants(task)}[id_]
+
+
+def resolve_env_id(name: str) -> str:
+    """The registered id for ``name`` (the ``sb3_vic/`` prefix may be left out)."""
+    known = registered_ids()
+    candidate = name if "/" in name else f"{NAMESPACE}/{name}"
+    if candidate in known:
+        return candidate
+    close = difflib.get_close_matches(candidate, known, n=3, cutoff=0.5)
+    hint = f"; close matches: {', '.join(close)}" if close else f"; known ids: {', '.join(known)}"
+    raise ConfigError(f"unknown env id {name!r}{hint}")
 
 
 def robot_class(id_: str) -> type[ImpedanceEnv]:

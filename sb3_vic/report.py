@@ -8,8 +8,10 @@ and writes to ``SWEEP_DIR/report/``:
   across trials (Fig. 3b);
 - ``best_runs.png``: the final scores of the trials that solved the task (Fig. 3c);
 - ``report.md``: per arm, the number of trials, mean and IQM of the final scores with 95 %
-  bootstrap CIs, and the fraction that solved the task (final score >= ``solved_threshold``
-  of the sweep config, or ``--solved``).
+  bootstrap CIs, the fraction that solved the task (final score >= ``solved_threshold``
+  of the sweep config, or ``--solved``), and the fraction of the trials' final measurement
+  episodes (``result.json``'s ``final_metrics``, recorded by the sweep) that meet the robot's
+  ``solved_criteria`` ("–" for trials finished before the sweep recorded them).
 
 Statistics use SciPy: ``scipy.stats.bootstrap`` (percentile method, 10,000 resamples, fixed
 seed) and ``scipy.stats.trim_mean(x, 0.25)`` for the IQM.
@@ -68,18 +70,21 @@ def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
     rows = []
     for arm, trials in arms.items():
         finals = np.array([t["final"] for t in trials])
+        measured = [t["final_metrics"]["solved"] for t in trials if "final_metrics" in t]
         rows.append({"arm": arm, "n": len(finals), "mean": float(finals.mean()),
                      "mean_ci": bootstrap_ci(finals, np.mean), "iqm": iqm(finals), "iqm_ci": bootstrap_ci(finals, iqm),
-                     "solved": float(np.mean(finals >= solved))})
+                     "solved": float(np.mean(finals >= solved)),
+                     "criteria_solved": float(np.mean(measured)) if len(measured) == len(trials) else None})
     return rows
 
 
 def markdown(rows: list[dict], solved: float) -> str:
-    lines = [f"| arm | trials | mean final score [95% CI] | IQM [95% CI] | solved (score >= {solved:g}) |",
-             "|---|---|---|---|---|"]
+    lines = [f"| arm | trials | mean final score [95% CI] | IQM [95% CI] | solved (score >= {solved:g}) "
+             "| final episodes meeting the robot's solved criteria |", "|---|---|---|---|---|---|"]
     for r in rows:
+        criteria = "–" if r["criteria_solved"] is None else f"{r['criteria_solved']:.0%}"
         lines.append(f"| {r['arm']} | {r['n']} | {r['mean']:.1f} [{r['mean_ci'][0]:.1f}, {r['mean_ci'][1]:.1f}] | "
-                     f"{r['iqm']:.1f} [{r['iqm_ci'][0]:.1f}, {r['iqm_ci'][1]:.1f}] | {r['solved']:.0%} |")
+                     f"{r['iqm']:.1f} [{r['iqm_ci'][0]:.1f}, {r['iqm_ci'][1]:.1f}] | {r['solved']:.0%} | {criteria} |")
     return "\n".join(lines)
 
 

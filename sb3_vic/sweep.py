@@ -47,6 +47,7 @@ from sb3_vic.config import ConfigError, load_yaml
 from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, read_run_config
 
 RESULT = "result.json"
+FINAL_SEED = 10_000  # env seeds of a finished trial's final measurement, apart from training's and evaluation's
 
 
 @dataclass(frozen=True)
@@ -119,9 +120,13 @@ def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
 
 def run_trial(trial: Trial, config: dict[str, Any], folder: Path, attempt: int, eval_freq: int,
               eval_episodes: int, threads: int) -> dict[str, Any]:
-    """Train one trial in ``folder/attempt_<n>``; returns its record (status ``done`` or ``failed``)."""
+    """Train one trial in ``folder/attempt_<n>``, then measure its final model on ``eval_episodes``
+    deterministic episodes (seeds from ``FINAL_SEED``): the record's ``final_metrics`` are their
+    means, ``solved`` being the fraction of episodes that meet the robot's ``solved_criteria``.
+    Returns the record (status ``done`` or ``failed``)."""
     import torch
 
+    from sb3_vic.evaluation import episode_metrics, evaluate_model, summary
     from sb3_vic.training import TrainOptions, train
 
     torch.set_num_threads(threads)
@@ -132,11 +137,14 @@ def run_trial(trial: Trial, config: dict[str, Any], folder: Path, attempt: int, 
     start = time.time()
     try:
         train(config, run_dir, TrainOptions(eval_freq, eval_episodes, progress_bar=False, device="cpu"))
+        seeds = list(range(FINAL_SEED, FINAL_SEED + eval_episodes))
+        _, episodes = evaluate_model(run_dir / "final_model.zip", None, {}, seeds)
+        final_metrics = summary([episode_metrics(episode) for episode in episodes])
     except Exception as error:  # a crashing trial is recorded, never fatal to the sweep
         (run_dir / "error.txt").write_text(traceback.format_exc())
         return {**record, "status": "failed", "error": f"{type(error).__name__}: {error}",
                 "seconds": time.time() - start}
-    result = {**record, "status": "done", "seconds": time.time() - start}
+    result = {**record, "status": "done", "seconds": time.time() - start, "final_metrics": final_metrics}
     atomic_write_text(folder / RESULT, json.dumps(result, indent=2) + "\n")
     return result
 

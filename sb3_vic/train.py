@@ -21,9 +21,10 @@ import gymnasium as gym
 import torch
 
 from sb3_vic import runs
+from sb3_vic.algos import BACKENDS, default_algo
 from sb3_vic.config import ALGOS, ConfigError, parse_key_values
-from sb3_vic.training import BACKENDS, TrainOptions, algo_kwargs, default_algo, load_resumable, resolve_env_id, \
-    run_config, train
+from sb3_vic.registration import resolve_env_id
+from sb3_vic.training import TrainOptions, algo_kwargs, load_resumable, run_config, train
 
 
 def build_parser() -> argparse.ArgumentParser:

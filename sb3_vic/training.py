@@ -9,7 +9,6 @@ TensorBoard logging, periodic atomic checkpoints and a clean stop on SIGINT or S
 
 from __future__ import annotations
 
-import difflib
 import inspect
 import signal
 import threading
@@ -20,8 +19,6 @@ from typing import Any
 
 import numpy as np
 import torch
-from sb3_contrib import TQC, CrossQ
-from stable_baselines3 import DDPG, SAC, TD3
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList, EvalCallback
 from stable_baselines3.common.env_util import make_vec_env
@@ -32,14 +29,13 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 import sb3_vic
 from sb3_vic import runs
+from sb3_vic.algos import algo_class
 from sb3_vic.callbacks import ImpedanceFigureCallback, ImpedanceLoggerCallback
-from sb3_vic.config import ALGOS, ConfigError, entry_for, load_config, packaged_config, parse_value
+from sb3_vic.config import ConfigError, entry_for, load_config, packaged_config, parse_value
 from sb3_vic.policies import MlpPolicy
-from sb3_vic.registration import NAMESPACE, registered_ids, robot_class, variant_of
+from sb3_vic.registration import resolve_env_id
 
-BACKENDS = ("sb3", "sbx")
 NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
-SB3_CLASSES: dict[str, type[OffPolicyAlgorithm]] = {"ddpg": DDPG, "td3": TD3, "sac": SAC, "tqc": TQC, "crossq": CrossQ}
 #: rl_zoo3 keys that name Python objects to import (wrappers, callbacks) or stack frames
 ZOO_KEYS_NOT_SUPPORTED = ("env_wrapper", "vec_env_wrapper", "callback", "frame_stack")
 #: zoo keys that sb3_vic.train reads itself; the rest go to the algorithm's constructor
@@ -63,38 +59,6 @@ class TrainOptions:
     checkpoint_freq: int = 10000
     progress_bar: bool = True
     device: str = "auto"
-
-
-def algo_class(algo: str, backend: str = "sb3") -> type[BaseAlgorithm]:
-    """SB3's or sb3_contrib's (PyTorch) or SBX's (JAX, ``pip install "sb3_vic[sbx]"``) class for ``algo``."""
-    if algo not in ALGOS:
-        raise ConfigError(f"unknown algorithm {algo!r}; choose one of {', '.join(ALGOS)}")
-    if backend not in BACKENDS:
-        raise ConfigError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
-    if backend == "sbx":
-        try:
-            import sbx
-        except ImportError:
-            raise ConfigError('--backend sbx needs SBX and JAX: pip install "sb3_vic[sbx]"') from None
-        return {"ddpg": sbx.DDPG, "td3": sbx.TD3, "sac": sbx.SAC, "tqc": sbx.TQC, "crossq": sbx.CrossQ}[algo]
-    return SB3_CLASSES[algo]
-
-
-def default_algo(env_id: str) -> tuple[str, str]:
-    """The recommended learner of ``env_id``'s robot and the reason, e.g. ``("td3", "the default for Hopper")``."""
-    task = variant_of(env_id)[0]
-    return robot_class(env_id).default_algo, f"the default for {task}"
-
-
-def resolve_env_id(name: str) -> str:
-    """The registered id for ``name`` (the ``sb3_vic/`` prefix may be left out)."""
-    known = registered_ids()
-    candidate = name if "/" in name else f"{NAMESPACE}/{name}"
-    if candidate in known:
-        return candidate
-    close = difflib.get_close_matches(candidate, known, n=3, cutoff=0.5)
-    hint = f"; close matches: {', '.join(close)}" if close else f"; known ids: {', '.join(known)}"
-    raise ConfigError(f"unknown env id {name!r}{hint}")
 
 
 def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = None,
@@ -139,13 +103,18 @@ def with_fast_implementations(kwargs: dict[str, Any], algo: str = "td3") -> dict
     bit and are faster on CPU (each about 1.03-1.09x per TD3 training step with [64, 64]
     networks here; BENCHMARKS.md):
 
-    - for TD3 and DDPG, :class:`sb3_vic.policies.MlpPolicy` for SB3's ``"MlpPolicy"``: a cheaper
-      train/eval switch;
+    - :class:`sb3_vic.policies.MlpPolicy` for SB3's ``"MlpPolicy"``: a cheaper train/eval switch;
     - PyTorch's multi-tensor ("foreach") Adam, which on CPU otherwise updates one tensor at a
       time, unless ``policy_kwargs`` choose their own optimizer or set ``foreach`` or ``fused``.
+
+    Only TD3 and DDPG, where both were measured, get them; the other learners' kwargs are
+    returned unchanged (CrossQ's policy, for one, sets its own Adam ``betas`` when given no
+    ``optimizer_kwargs``).
     """
+    if algo not in ("td3", "ddpg"):
+        return kwargs
     kwargs = dict(kwargs)
-    if kwargs.get("policy") == "MlpPolicy" and algo in ("td3", "ddpg"):
+    if kwargs.get("policy") == "MlpPolicy":
         kwargs["policy"] = MlpPolicy
     policy_kwargs = dict(kwargs.get("policy_kwargs") or {})
     optimizer_kwargs = policy_kwargs.get("optimizer_kwargs") or {}
@@ -278,8 +247,6 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
 
     stop = StopOnSignal()
     callbacks: list[BaseCallback] = [ImpedanceLoggerCallback(), stop]
-    if options.checkpoint_freq > 0:
-        callbacks.append(PeriodicCheckpoint(run_dir, options.checkpoint_freq))
     if options.eval_freq > 0:
         figures = ImpedanceFigureCallback(config["env_id"], config["env_kwargs"], seed=config["seed"] + 2000)
         evaluation = EvalCallback(eval_env, n_eval_episodes=options.eval_episodes,
@@ -288,6 +255,8 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
         if checkpoint is not None and (run_dir / "evaluations.npz").exists():
             _restore_evaluations(evaluation, run_dir / "evaluations.npz", model.num_timesteps)
         callbacks.append(evaluation)
+    if options.checkpoint_freq > 0:  # after the evaluation: a checkpoint holds the evaluations up to its step
+        callbacks.append(PeriodicCheckpoint(run_dir, options.checkpoint_freq))
     previous = {}
     if threading.current_thread() is threading.main_thread():  # only the main thread may set signal handlers
         previous = {sig: signal.signal(sig, stop.handle) for sig in (signal.SIGINT, signal.SIGTERM)}

@@ -9,8 +9,8 @@ from PIL import Image, ImageSequence
 from stable_baselines3 import TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from sb3_vic.evaluate import main as evaluate
 from sb3_vic.envs.hopper import MIN_FLIGHT_TIME
+from sb3_vic.evaluate import main as evaluate
 from sb3_vic.train import main as train
 
 TINY = ["-n", "300", "--eval-freq", "150", "--eval-episodes", "1", "--no-progress",

@@ -231,7 +231,8 @@ def test_a_killed_run_resumes_from_its_latest_periodic_checkpoint(tmp_path):
     saved = TD3.load(folder / "model.zip")
     assert saved.num_timesteps == steps
 
-    main(["--resume", str(run), "--no-progress", "--eval-freq", "250", "--eval-episodes", "1"])
+    main(["--resume", str(run), "--no-progress", "--eval-freq", "250", "--eval-episodes", "1",
+          "--checkpoint-freq", "500"])
     final = TD3.load(run / "final_model.zip")
     assert final.num_timesteps == 1500
     evaluations = np.load(run / "evaluations.npz")["timesteps"].tolist()

@@ -219,6 +219,29 @@ def test_clis_start_quietly_without_the_pybullet_banner():
     for module in ("sb3_vic.train", "sb3_vic.evaluate", "sb3_vic.sweep", "sb3_vic.report", "sb3_vic.scripted"):
         result = subprocess.run([sys.executable, "-m", module, "--help"], capture_output=True, text=True, cwd=ROOT)
         assert result.returncode == 0 and result.stdout.startswith("usage: ") and result.stderr == "", module
-    result = subprocess.run([sys.executable, "-c", "import sb3_vic, pybullet; print(pybullet.isNumpyEnabled() in (0, 1))"],
-                            capture_output=True, text=True)
+    script = "import sb3_vic, pybullet; print(pybullet.isNumpyEnabled() in (0, 1))"
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
     assert result.stdout == "True\n" and result.stderr == ""
+
+
+def test_every_packaged_config_has_an_entry_for_every_id():
+    from sb3_vic.config import ALGOS, entry_for, load_config, packaged_config
+    from sb3_vic.registration import register_envs, registered_ids
+
+    register_envs()
+    for algo in ALGOS:
+        config = load_config(packaged_config(algo))
+        for env_id in registered_ids():
+            assert entry_for(config, env_id, algo)["n_timesteps"] > 0
+
+
+@pytest.mark.parametrize("algo", ["sac", "tqc", "crossq"])
+def test_sample_efficient_learners_train_from_their_zoo_entries(tmp_path, algo):
+    from sb3_contrib import TQC, CrossQ
+    from stable_baselines3 import SAC
+
+    main(["--algo", algo, "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(tmp_path), *SHORT,
+          "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.5", "target_map:nominal", "target_span:0.5"])
+    run = tmp_path / algo / "KukaCircleHeight-VariableGain-v0_1"
+    model = {"sac": SAC, "tqc": TQC, "crossq": CrossQ}[algo].load(run / "final_model.zip")
+    assert model.num_timesteps == 400 and yaml.safe_load((run / "config.yml").read_text())["algo"] == algo

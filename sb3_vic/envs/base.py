@@ -31,7 +31,8 @@ COMMAND_KEY_SET = frozenset(COMMAND_KEYS)
 
 
 #: pybullet's GUI needs a display: without one, "human" is not offered (gymnasium's checkers then skip it)
-HAS_DISPLAY = not sys.platform.startswith("linux") or bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+HAS_DISPLAY = not sys.platform.startswith("linux") or bool(os.environ.get("DISPLAY")
+                                                             or os.environ.get("WAYLAND_DISPLAY"))
 #: what a robot class must define to be registered (:func:`sb3_vic.registration.register_robot`)
 ROBOT_PIECES = ("joint_names", "damping_ratio", "nominal_posture", "control_defaults", "solved_criteria",
                 "episode_metrics", "episode_figures")
@@ -104,7 +105,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self.q_high = np.asarray(q_high, dtype=np.float64)
         self.n_joints = self.q_low.shape[0]
         if len(self.joint_names) != self.n_joints or len(self.nominal_posture) != self.n_joints:
-            raise ValueError(f"{type(self).__name__} has {self.n_joints} joints but {len(self.joint_names)} joint_names "
+            raise ValueError(f"{type(self).__name__} has {self.n_joints} joints but {len(self.joint_names)} "
+                             f"joint_names "
                              f"and a nominal_posture of {len(self.nominal_posture)}")
         self.tau_max = np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (self.n_joints,)).copy()
         if not np.all(np.isfinite(self.tau_max) & (self.tau_max > 0)):

@@ -40,8 +40,8 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         space = env.action_space
         if not (isinstance(space, spaces.Dict) and set(space.spaces) == COMMAND_KEY_SET):
             raise TypeError(f"{type(self).__name__} wraps an env whose action space is the impedance command "
-                            f"Dict(q_des, kp, kd, tau_ff) of an sb3_vic ImpedanceEnv, got {type(env.unwrapped).__name__}"
-                            f" with action space {space}")
+                            f"Dict(q_des, kp, kd, tau_ff) of an sb3_vic ImpedanceEnv, got "
+                            f"{type(env.unwrapped).__name__} with action space {space}")
         gym.ActionWrapper.__init__(self, env)
         self.q_low = np.asarray(space["q_des"].low, dtype=np.float64)
         self.q_high = np.asarray(space["q_des"].high, dtype=np.float64)
@@ -121,8 +121,9 @@ class PositionTargets(ImpedanceAction):
             low, high = nominal - self.target_span, nominal + self.target_span
             if np.any(low < self.q_low - 1e-9) or np.any(high > self.q_high + 1e-9):
                 outside = np.flatnonzero((low < self.q_low - 1e-9) | (high > self.q_high + 1e-9)).tolist()
-                raise ValueError(f"target_span {target_span!r} around the nominal posture {nominal.tolist()} leaves the "
-                                 f"joint limits [{self.q_low.tolist()}, {self.q_high.tolist()}] at joints {outside}")
+                raise ValueError(f"target_span {target_span!r} around the nominal posture {nominal.tolist()} "
+                                 f"leaves the joint limits [{self.q_low.tolist()}, {self.q_high.tolist()}] "
+                                 f"at joints {outside}")
             self.target_center = nominal
 
     def joint_targets(self, a: np.ndarray) -> np.ndarray:
@@ -161,7 +162,8 @@ class FixedGainPD(PositionTargets):
         n = self.n_joints
         self.kp = per_joint("kp", kp, n, positive=True)
         if kd is None:
-            kd = per_joint("damping_ratio", self.get_wrapper_attr("damping_ratio"), n, positive=False) * np.sqrt(self.kp)
+            ratio = per_joint("damping_ratio", self.get_wrapper_attr("damping_ratio"), n, positive=False)
+            kd = ratio * np.sqrt(self.kp)
         self.kd = per_joint("kd", kd, n, positive=False)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:

@@ -1,0 +1,230 @@
+"""Export a trained policy with its impedance map: ``python -m sb3_vic.export RUN_DIR``.
+
+Writes to ``RUN_DIR/export/`` (or ``--out``):
+
+- ``policy.pt`` (TorchScript) and ``policy.onnx``: ``(obs, q) -> (q_des, kp, kd, tau_ff)``.
+  Each holds the observation normalisation (if the run used ``normalize``), the deterministic
+  actor and the parametrisation's map onto the joint-impedance command, in SI units (rad,
+  Nm/rad, Nm s/rad, Nm). ``obs`` is the env's raw observation, shape ``(batch, obs_dim)``
+  float32; ``q`` the measured joint positions, shape ``(batch, n_joints)`` float64, which only
+  the ``"relative"`` target map reads. The outputs are float64, shape ``(batch, n_joints)``.
+- ``policy.json``: the env id, joint order, units, decimation, physics and policy rates, the
+  parametrisation with its gains or gain ranges, the target map, and the files' inputs and outputs.
+
+The robot runs ``tau = kp (q_des - q) - kd dq + tau_ff`` at its physics rate, holding the
+command for ``decimation`` physics steps. Every file is written atomically. Only models of the
+PyTorch backend (``--backend sb3``) can be exported.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pickle
+import sys
+import warnings
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import torch
+from stable_baselines3 import TD3
+from stable_baselines3.common.env_util import unwrap_wrapper
+from torch import nn
+
+from sb3_vic import runs
+from sb3_vic.algos import algo_class
+from sb3_vic.config import ConfigError
+from sb3_vic.registration import resolve_env_id, variant_of
+from sb3_vic.wrappers import FixedGainPD, PositionTargets, VariableGainPD
+from sb3_vic.wrappers.control import ImpedanceAction
+
+OUTPUTS = ("q_des", "kp", "kd", "tau_ff")
+FILES = ("policy.pt", "policy.onnx", "policy.json")
+
+
+class ImpedancePolicy(nn.Module):
+    """Observation normalisation, a deterministic actor and an impedance map, as one module.
+
+    Args:
+        actor: maps a normalised float32 observation batch to actions in ``[-1, 1]``.
+        control: the env's parametrisation wrapper, whose map is copied (float64).
+        obs_mean, obs_var: VecNormalize's running statistics, or None for no normalisation.
+        clip_obs, epsilon: VecNormalize's clip and epsilon.
+    """
+
+    def __init__(self, actor: nn.Module, control: ImpedanceAction, obs_mean: np.ndarray | None = None,
+                 obs_var: np.ndarray | None = None, clip_obs: float = 10.0, epsilon: float = 1e-8) -> None:
+        super().__init__()
+        self.actor = actor
+        self.normalize = obs_mean is not None
+        dims = control.observation_space.shape[0]
+        mean, std = (obs_mean, np.sqrt(obs_var + epsilon)) if self.normalize else (np.zeros(dims), np.ones(dims))
+        self.register_buffer("obs_mean", torch.as_tensor(mean, dtype=torch.float64))
+        self.register_buffer("obs_std", torch.as_tensor(std, dtype=torch.float64))
+        self.clip_obs = float(clip_obs)
+        n = control.n_joints
+        self.n = n
+        f64 = {"dtype": torch.float64}
+        self.has_targets = isinstance(control, PositionTargets)
+        self.variable = isinstance(control, VariableGainPD)
+        self.relative = self.has_targets and control.target_map == "relative"
+        self.log_scale = self.variable and control.scale == "log"
+        zeros = np.zeros(n)
+        self.register_buffer("q_low", torch.as_tensor(control.q_low, **f64))
+        self.register_buffer("q_high", torch.as_tensor(control.q_high, **f64))
+        self.register_buffer("tau_max", torch.as_tensor(control.tau_max, **f64))
+        self.register_buffer("target_center", torch.as_tensor(getattr(control, "target_center", zeros), **f64))
+        self.register_buffer("target_span", torch.as_tensor(getattr(control, "target_span", zeros), **f64))
+        fixed = isinstance(control, FixedGainPD)
+        self.register_buffer("kp", torch.as_tensor(control.kp if fixed else zeros, **f64))
+        self.register_buffer("kd", torch.as_tensor(control.kd if fixed else zeros, **f64))
+        self.register_buffer("kp_low", torch.as_tensor(control.kp_low if self.variable else np.ones(n), **f64))
+        self.register_buffer("kp_high", torch.as_tensor(control.kp_high if self.variable else np.ones(n), **f64))
+        self.register_buffer("damping", torch.as_tensor(control.damping if self.variable else zeros, **f64))
+
+    def forward(self, obs: torch.Tensor, q: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor,
+                                                                    torch.Tensor]:
+        x = obs.to(torch.float64)
+        if self.normalize:
+            x = torch.clamp((x - self.obs_mean) / self.obs_std, -self.clip_obs, self.clip_obs)
+        a = self.actor(x.to(torch.float32))
+        a = -1.0 + 0.5 * (a + 1.0) * 2.0  # SB3's unscale_action onto the [-1, 1] box, in float32 as SB3 does it
+        a = torch.clamp(a.to(torch.float64), -1.0, 1.0)
+        zeros = 0.0 * q  # read q whatever the map, so that every exported file has both inputs
+        if not self.has_targets:
+            return zeros, zeros, zeros, a * self.tau_max
+        targets = a[:, :self.n]
+        if self.relative:
+            q_des = torch.minimum(torch.maximum(q + targets * self.target_span, self.q_low), self.q_high)
+        else:
+            q_des = self.target_center + targets * self.target_span
+        if not self.variable:
+            return q_des, zeros + self.kp, zeros + self.kd, zeros
+        u = 0.5 * (a[:, self.n:] + 1.0)
+        if self.log_scale:
+            kp = self.kp_low * torch.pow(self.kp_high / self.kp_low, u)
+        else:
+            kp = self.kp_low + u * (self.kp_high - self.kp_low)
+        return q_des, kp, self.damping * torch.sqrt(kp), zeros
+
+
+class DeterministicActor(nn.Module):
+    """SB3's actor in eval mode, returning its deterministic action (TD3, DDPG: the actor's output;
+    SAC, TQC, CrossQ: the squashed mean)."""
+
+    def __init__(self, model: Any) -> None:
+        super().__init__()
+        model.policy.set_training_mode(False)
+        self.net = model.actor
+        self.stochastic = not isinstance(model, TD3)  # DDPG is a TD3
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.net(obs, deterministic=True) if self.stochastic else self.net(obs)
+
+
+def load_run(run_dir: Path, model_name: str) -> tuple[dict[str, Any], Any, gym.Env, Any]:
+    """The run's config, its model, an env of its id (closed by the caller) and its VecNormalize statistics."""
+    model_path = run_dir / model_name
+    if not model_path.is_file():
+        raise ConfigError(f"no model {model_name} in {run_dir} (a run folder of sb3_vic.train holds "
+                          "final_model.zip and best_model.zip)")
+    config = runs.read_run_config(run_dir)
+    env_id = resolve_env_id(config["env_id"])
+    if config.get("backend", "sb3") != "sb3":
+        raise ConfigError(f"{run_dir} was trained with --backend {config['backend']}; export reads PyTorch models "
+                          "(--backend sb3)")
+    model = algo_class(config["algo"]).load(model_path, device="cpu")
+    env = gym.make(env_id, **config.get("env_kwargs", {}))
+    if model.action_space.shape != env.action_space.shape:
+        env.close()
+        raise ConfigError(f"{model_path} acts with {model.action_space.shape[0]} numbers, but its run's "
+                          f"{env_id} takes {env.action_space.shape[0]}: the model is not of that parametrisation")
+    stats = None
+    if (run_dir / "vecnormalize.pkl").is_file():
+        with open(run_dir / "vecnormalize.pkl", "rb") as file:
+            stats = pickle.load(file)  # SB3's VecNormalize, saved without its env
+    return config, model, env, stats
+
+
+def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy:
+    """The exportable module of ``model`` on ``env`` (its parametrisation's map) with ``stats`` (VecNormalize)."""
+    control = unwrap_wrapper(env, ImpedanceAction)
+    if stats is None:
+        return ImpedancePolicy(DeterministicActor(model), control).eval()
+    return ImpedancePolicy(DeterministicActor(model), control, stats.obs_rms.mean, stats.obs_rms.var,
+                           stats.clip_obs, stats.epsilon).eval()
+
+
+def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[str, Any]:
+    """``policy.json``: what a robot-side loop needs to run the exported files."""
+    robot, control = env.unwrapped, unwrap_wrapper(env, ImpedanceAction)
+    task, parametrisation, tracking = variant_of(config["env_id"])
+    gains: dict[str, Any]
+    if isinstance(control, FixedGainPD):
+        gains = {"kp": control.kp.tolist(), "kd": control.kd.tolist()}
+    elif isinstance(control, VariableGainPD):
+        gains = {"kp_range": [control.kp_low.tolist(), control.kp_high.tolist()], "kp_scale": control.scale,
+                 "damping_ratio": control.damping.tolist(), "kd": "damping_ratio * sqrt(kp)"}
+    else:
+        gains = {"kp": 0.0, "kd": 0.0, "tau_ff": "a * tau_max"}
+    return {
+        "env_id": config["env_id"], "env_kwargs": config.get("env_kwargs", {}), "algo": config["algo"],
+        "task": task, "parametrisation": parametrisation, "tracking_reward": tracking,
+        "joint_names": list(robot.joint_names),
+        "units": {"q_des": "rad", "kp": "Nm/rad", "kd": "Nm s/rad", "tau_ff": "Nm", "q": "rad"},
+        "physics_dt_s": robot.physics_dt, "physics_rate_hz": 1.0 / robot.physics_dt, "decimation": robot.decimation,
+        "policy_rate_hz": 1.0 / robot.dt, "tau_max_nm": robot.tau_max.tolist(),
+        "joint_limits_rad": [robot.q_low.tolist(), robot.q_high.tolist()],
+        "target_map": getattr(control, "target_map", None),
+        "target_span_rad": getattr(control, "target_span", np.zeros(0)).tolist() or None,
+        "gains": gains, "observation_normalization_included": normalized,
+        "inputs": {"obs": f"float32 (batch, {env.observation_space.shape[0]}): the env's raw observation",
+                   "q": f"float64 (batch, {robot.n_joints}): measured joint positions, rad"},
+        "outputs": {name: f"float64 (batch, {robot.n_joints})" for name in OUTPUTS},
+        "law": "tau = clip(kp (q_des - q) - kd dq + tau_ff, -tau_max, tau_max), at physics_rate_hz, the command "
+               "held for decimation physics steps",
+    }
+
+
+def export(run_dir: Path, out: Path | None = None, model_name: str = "final_model.zip") -> Path:
+    """Write ``policy.pt``, ``policy.onnx`` and ``policy.json`` of ``run_dir``'s model to ``out``; return ``out``."""
+    config, model, env, stats = load_run(run_dir, model_name)
+    try:
+        policy = build_policy(model, env, stats)
+        out = out or run_dir / "export"
+        out.mkdir(parents=True, exist_ok=True)
+        obs = torch.zeros(1, env.observation_space.shape[0], dtype=torch.float32)
+        q = torch.zeros(1, env.unwrapped.n_joints, dtype=torch.float64)
+        with warnings.catch_warnings():  # torch 2.13 deprecates TorchScript, and ONNX export through it
+            warnings.simplefilter("ignore", DeprecationWarning)
+            with torch.no_grad():
+                scripted = torch.jit.freeze(torch.jit.trace(policy, (obs, q), check_trace=False))
+            runs.atomic_save(out / "policy.pt", lambda path: torch.jit.save(scripted, str(path)))
+            runs.atomic_save(out / "policy.onnx", lambda path: torch.onnx.export(
+                policy, (obs, q), str(path), opset_version=17, dynamo=False, input_names=["obs", "q"],
+                output_names=list(OUTPUTS), dynamic_axes={"obs": {0: "batch"}, "q": {0: "batch"},
+                                                          **{name: {0: "batch"} for name in OUTPUTS}}))
+        runs.atomic_write_text(out / "policy.json",
+                               json.dumps(description(config, env, stats is not None), indent=2) + "\n")
+    finally:
+        env.close()
+    return out
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m sb3_vic.export", description=__doc__.split("\n")[0])
+    parser.add_argument("run_dir", type=Path, help="a run folder of sb3_vic.train")
+    parser.add_argument("--model", default="final_model.zip", help="the model file in it (default final_model.zip)")
+    parser.add_argument("--out", type=Path, help="output folder (default RUN_DIR/export)")
+    args = parser.parse_args(argv)
+    try:
+        out = export(args.run_dir, args.out, args.model)
+    except (ConfigError, ValueError) as error:
+        sys.exit(f"sb3_vic.export: error: {error}")
+    print(f"wrote {', '.join(FILES)} to {out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,64 @@
+# rl_zoo3-style hyperparameters for SAC on the sb3_vic ids (see README, "Learners").
+# Every hopper id shares one entry, every arm id another: [64, 64] networks as for TD3, so that a step costs about the same; SB3's SAC defaults otherwise.
+
+sb3_vic/Hopper-Torque-v0: &hopper
+  n_timesteps: !!float 6e4
+  policy: 'MlpPolicy'
+  learning_rate: !!float 1e-3
+  buffer_size: 200000
+  learning_starts: 5000
+  batch_size: 256
+  gamma: 0.98
+  tau: 0.005
+  train_freq: 1
+  gradient_steps: 1
+  ent_coef: 'auto'
+  policy_kwargs: "dict(net_arch=[64, 64])"
+
+sb3_vic/Hopper-FixedGain-v0: *hopper
+
+sb3_vic/Hopper-FixedGain-Tracking-v0: *hopper
+
+sb3_vic/Hopper-VariableGain-v0: *hopper
+
+sb3_vic/Hopper-VariableGain-Tracking-v0: *hopper
+
+sb3_vic/KukaCircle-Torque-v0: &kuka
+  n_timesteps: !!float 1e5
+  policy: 'MlpPolicy'
+  learning_rate: !!float 1e-3
+  buffer_size: 200000
+  learning_starts: 5000
+  batch_size: 256
+  gamma: 0.98
+  tau: 0.005
+  train_freq: 1
+  gradient_steps: 1
+  ent_coef: 'auto'
+  policy_kwargs: "dict(net_arch=[64, 64])"
+
+sb3_vic/KukaCircle-FixedGain-v0: *kuka
+
+sb3_vic/KukaCircle-FixedGain-Tracking-v0: *kuka
+
+sb3_vic/KukaCircle-VariableGain-v0: *kuka
+
+sb3_vic/KukaCircle-VariableGain-Tracking-v0: *kuka
+
+sb3_vic/KukaCircleHeight-Torque-v0: *kuka
+
+sb3_vic/KukaCircleHeight-FixedGain-v0: *kuka
+
+sb3_vic/KukaCircleHeight-VariableGain-v0: *kuka
+
+sb3_vic/KukaCircleFriction-Torque-v0: *kuka
+
+sb3_vic/KukaCircleFriction-FixedGain-v0: *kuka
+
+sb3_vic/KukaCircleFriction-VariableGain-v0: *kuka
+
+sb3_vic/KukaCircleStiffness-Torque-v0: *kuka
+
+sb3_vic/KukaCircleStiffness-FixedGain-v0: *kuka
+
+sb3_vic/KukaCircleStiffness-VariableGain-v0: *kuka
