@@ -11,6 +11,9 @@ it already moves (a DC motor at its voltage limit; no envelope if ``max_joint_ve
 None). An :class:`ImpedanceEnv` takes that command as its action (a ``Dict`` of four per-joint
 arrays), holds it for ``decimation`` physics steps and re-evaluates the law at each of them.
 The wrappers in :mod:`sb3_vic.wrappers` map a policy's ``[-1, 1]`` action onto the command.
+An optional actuator model (:mod:`sb3_vic.envs.actuators`) delays the command, scales the motor
+torque and adds joint friction; ``info["tau"]`` is the motor's torque at the last physics step,
+``info["tau_joint"]`` what the joint received (the same for the ideal actuator).
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from __future__ import annotations
 import math
 import os
 import sys
+from collections import deque
 from collections.abc import Sequence
 from typing import Any, ClassVar
 
@@ -25,6 +29,10 @@ import gymnasium as gym
 import numpy as np
 import pybullet as p
 from gymnasium import spaces
+
+from sb3_vic.envs.actuators import ActuatorDraw, ActuatorModel
+
+IDEAL_ACTUATOR = ActuatorDraw()
 
 COMMAND_KEYS = ("q_des", "kp", "kd", "tau_ff")
 COMMAND_KEY_SET = frozenset(COMMAND_KEYS)
@@ -55,6 +63,9 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         episode_duration: simulated seconds after which an episode is truncated.
         divergence_velocity: joint speed (rad/s) beyond which the simulation counts as diverged:
             the episode is then truncated with ``info["diverged"] = True``.
+        actuator: an actuator model between the law and the joints (:mod:`sb3_vic.envs.actuators`:
+            command delay, motor strength, Coulomb and viscous friction, fixed or drawn at each
+            reset), e.g. ``{"delay": 1, "strength_range": (0.8, 1.2)}``; None: ideal.
         render_mode: ``None`` (DIRECT), ``"human"`` (GUI) or ``"rgb_array"`` (offscreen).
     """
 
@@ -86,6 +97,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         decimation: int,
         episode_duration: float,
         divergence_velocity: float = 1000.0,
+        actuator: dict[str, Any] | None = None,
         render_mode: str | None = None,
     ) -> None:
         if render_mode == "human" and not HAS_DISPLAY:
@@ -101,6 +113,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         if not divergence_velocity > 0:
             raise ValueError(f"divergence_velocity must be > 0 rad/s, got {divergence_velocity!r}")
         self.divergence_velocity = float(divergence_velocity)
+        self.actuator_model = ActuatorModel(actuator)
+        self.actuator = ActuatorDraw()  # this episode's, drawn at each reset
         self.q_low = np.asarray(q_low, dtype=np.float64)
         self.q_high = np.asarray(q_high, dtype=np.float64)
         self.n_joints = self.q_low.shape[0]
@@ -236,13 +250,16 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
 
     def _hold_zero_command(self) -> None:
         self._hold_command(dict(zip(COMMAND_KEYS, np.zeros((len(COMMAND_KEYS), self.n_joints)))))
-        self._tau = [0.0] * self.n_joints
+        self._tau = self._tau_joint = [0.0] * self.n_joints
 
     # --- gymnasium API ------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         self._step_count = 0
         self._hold_zero_command()
+        self.actuator = self.actuator_model.draw(self.np_random)
+        # the commands of the last ``delay + 1`` physics steps; the law uses the oldest
+        self._recent_commands = deque([self._held] * (self.actuator.delay + 1), maxlen=self.actuator.delay + 1)
         self._reset_world()
         self._read_state()
         self._has_reset = True
@@ -253,14 +270,20 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             raise RuntimeError(f"call reset() before step(): {type(self).__name__} sets up its world in reset")
         self._hold_command(action)
         self._before_env_step()
-        cid, body, joints, held, v_max = self._client, self.robot, self.joint_ids, self._held, self._speed_limit
+        cid, body, joints, v_max = self._client, self.robot, self.joint_ids, self._speed_limit
+        actuator, recent = self.actuator, self._recent_commands
+        ideal = actuator == IDEAL_ACTUATOR
         for _ in range(self.decimation):
             q, dq = self._joint_lists()
-            tau = impedance_law(held, q, dq, self._feedforward_torque(q), v_max)
-            p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau, physicsClientId=cid)
+            recent.append(self._held)
+            tau = impedance_law(recent[0], q, dq, self._feedforward_torque(q), v_max)
+            if not ideal:
+                tau = [actuator.strength * t for t in tau]
+            tau_joint = tau if ideal else actuator.joint_torque(tau, dq)
+            p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau_joint, physicsClientId=cid)
             p.stepSimulation(physicsClientId=cid)
             self._after_physics_step(tau)
-        self._tau = tau
+        self._tau, self._tau_joint = tau, tau_joint
         self._step_count += 1
         self._read_state()
         obs = self._observe()
@@ -280,7 +303,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     def _info(self) -> dict[str, Any]:
         c = self._command
         return {"q_des": c["q_des"], "kp": c["kp"], "kd": c["kd"], "q": np.array(self._q), "tau": np.array(self._tau),
-                **self._step_info()}
+                "tau_joint": np.array(self._tau_joint), **self._step_info()}
 
     def render(self) -> np.ndarray | None:
         """An RGB frame, shape ``(240, 320, 3)`` uint8, in ``rgb_array`` mode; ``None`` otherwise."""
@@ -351,23 +374,3 @@ def _shape_of(value: Any) -> tuple[int, ...] | str:
         return np.shape(value)
     except ValueError:
         return "ragged"
-
-
-def ordered_pair(name: str, value: Any, minimum: float, maximum: float = math.inf) -> tuple[float, float]:
-    """``value`` as ``(low, high)`` floats; ValueError unless finite with ``minimum <= low <= high <= maximum``."""
-    try:
-        low, high = (float(v) for v in value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair (low, high) of numbers, got {value!r}") from None
-    if not (np.isfinite(low) and np.isfinite(high)) or not minimum <= low <= high <= maximum:
-        bounds = f"{minimum} <= low <= high" + (f" <= {maximum}" if maximum < math.inf else "")
-        raise ValueError(f"{name} must be a finite pair with {bounds}, got {value!r}")
-    return low, high
-
-
-def nonnegative(**values: float) -> dict[str, float]:
-    """``values`` as floats; ValueError naming the first that is not a finite number >= 0."""
-    for name, value in values.items():
-        if not (np.isfinite(value) and value >= 0):
-            raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
-    return {name: float(value) for name, value in values.items()}

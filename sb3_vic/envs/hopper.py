@@ -9,7 +9,8 @@ import numpy as np
 import pybullet as p
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv, nonnegative, ordered_pair
+from sb3_vic.envs.base import ImpedanceEnv
+from sb3_vic.envs.checks import nonnegative, ordered_pair
 
 SEGMENT_LENGTH = 0.16  # m, hip to knee and knee to foot centre
 FOOT_RADIUS = 0.025  # m
@@ -55,6 +56,7 @@ class HopperEnv(ImpedanceEnv):
         ground_range: ``(low, high)`` ground heights, m.
         ground_change_interval: ``(low, high)`` seconds between ground changes.
         divergence_velocity: joint speed (rad/s) taken as a diverged simulation (truncates).
+        actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`); None: ideal.
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
 
     Example:
@@ -89,6 +91,7 @@ class HopperEnv(ImpedanceEnv):
         impact_threshold: float = 10.0,
         smoothness_weight: float = 0.01,
         divergence_velocity: float = 1000.0,
+        actuator: dict[str, Any] | None = None,
         render_mode: str | None = None,
     ) -> None:
         self.ground_range = ordered_pair("ground_range", ground_range, minimum=-np.inf)
@@ -108,6 +111,7 @@ class HopperEnv(ImpedanceEnv):
             decimation=decimation,
             episode_duration=episode_duration,
             divergence_velocity=divergence_velocity,
+            actuator=actuator,
             render_mode=render_mode,
         )
         self.observation_space = spaces.Box(-np.inf, np.inf, (6,), dtype=np.float32)

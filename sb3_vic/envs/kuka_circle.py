@@ -11,7 +11,8 @@ import pybullet as p
 import pybullet_data
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv, nonnegative, ordered_pair
+from sb3_vic.envs.base import ImpedanceEnv
+from sb3_vic.envs.checks import nonnegative, ordered_pair
 
 # KUKA LWR 4+ limits, applied to pybullet's kuka_iiwa model.
 LWR_JOINT_LIMITS = np.deg2rad([170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 170.0])  # rad, symmetric
@@ -79,6 +80,8 @@ class KukaCircleEnv(ImpedanceEnv):
         angular_velocity: of the tool around the circle, rad/s (counter-clockwise > 0).
         decimation: physics steps per env step.
         episode_duration: s.
+        max_joint_velocity: the motors' no-load speed, rad/s, for a torque-speed envelope (None: none).
+        actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`); None: ideal.
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
     """
 
@@ -112,7 +115,9 @@ class KukaCircleEnv(ImpedanceEnv):
         contact_bonus: float = 1.0,
         force_weight: float = 1.0,
         link_contact_penalty: float = 5.0,
+        max_joint_velocity: float | None = None,
         divergence_velocity: float = 1000.0,
+        actuator: dict[str, Any] | None = None,
         render_mode: str | None = None,
     ) -> None:
         if isinstance(circle, bool) or circle not in range(len(CIRCLES)):
@@ -136,9 +141,9 @@ class KukaCircleEnv(ImpedanceEnv):
         self.target_force = float(target_force)
         self.angular_velocity = float(angular_velocity)
         super().__init__(q_low=-LWR_JOINT_LIMITS, q_high=LWR_JOINT_LIMITS, tau_max=LWR_TORQUE_LIMITS,
-                         max_joint_velocity=None, physics_dt=0.002, decimation=decimation,
+                         max_joint_velocity=max_joint_velocity, physics_dt=0.002, decimation=decimation,
                          episode_duration=episode_duration, divergence_velocity=divergence_velocity,
-                         render_mode=render_mode)
+                         actuator=actuator, render_mode=render_mode)
         self.observation_space = spaces.Box(-np.inf, np.inf, (15,), dtype=np.float32)
 
     # --- world --------------------------------------------------------------------------

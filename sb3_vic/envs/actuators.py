@@ -1,0 +1,90 @@
+"""Actuator models between the impedance law and the joints: command delay, motor strength, friction.
+
+The ideal simulator applies the law's torque at once, exactly, to frictionless joints. An
+:class:`ActuatorModel` (every robot's ``actuator`` kwarg) puts a real actuator in between, as
+Isaac Lab's ``DelayedPDActuator`` and motor-strength randomisation do. At each physics step:
+
+    command used  = the command held ``delay`` physics steps ago (the zero command before the first)
+    tau_motor     = strength * law(command used, q, dq)             # within the torque-speed envelope
+    tau_joint     = tau_motor - coulomb * sign(dq) - viscous * dq    # what the joint receives
+
+Each quantity is fixed (``delay=2``) or drawn uniformly at every reset from a range
+(``delay_range=(0, 2)``, integers inclusive for the delay). All are off by default.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from sb3_vic.envs.checks import nonnegative, ordered_pair
+
+#: the actuator kwarg's keys (each quantity, fixed or as ``<name>_range``) and their minimum
+QUANTITIES = {"delay": 0, "strength": 0.0, "coulomb": 0.0, "viscous": 0.0}
+IDEAL = {"delay": 0, "strength": 1.0, "coulomb": 0.0, "viscous": 0.0}
+
+
+@dataclass(frozen=True)
+class ActuatorDraw:
+    """One episode's actuator: ``delay`` (physics steps), ``strength`` (x), ``coulomb`` (Nm), ``viscous`` (Nm s/rad)."""
+
+    delay: int = 0
+    strength: float = 1.0
+    coulomb: float = 0.0
+    viscous: float = 0.0
+
+    def joint_torque(self, tau_motor: list[float], dq: list[float]) -> list[float]:
+        """The torque each joint receives (Nm) for the motor's ``tau_motor`` (Nm) at velocities ``dq`` (rad/s)."""
+        c, v = self.coulomb, self.viscous
+        return [t - c * float(np.sign(w)) - v * w for t, w in zip(tau_motor, dq)]
+
+
+class ActuatorModel:
+    """The ``actuator`` kwarg of a robot, validated: fixed values and ranges to draw from.
+
+    Args:
+        spec: ``{"delay": 1, "strength_range": (0.8, 1.2), ...}``, keys from ``QUANTITIES``, each as
+            itself (a fixed value) or with ``_range`` (a ``(low, high)`` pair); None for the ideal actuator.
+
+    Example:
+        >>> model = ActuatorModel({"delay_range": (0, 2), "coulomb": 0.05})
+        >>> model.draw(np.random.default_rng(0))
+        ActuatorDraw(delay=2, strength=1.0, coulomb=0.05, viscous=0.0)
+    """
+
+    def __init__(self, spec: dict[str, Any] | None = None) -> None:
+        if spec is not None and not isinstance(spec, dict):
+            raise ValueError(f"actuator must be a dict such as {{'delay': 1, 'strength_range': (0.8, 1.2)}}, got "
+                             f"{spec!r}")
+        allowed = [*QUANTITIES, *(f"{name}_range" for name in QUANTITIES)]
+        self.fixed: dict[str, float] = {}
+        self.ranges: dict[str, tuple[float, float]] = {}
+        for key, value in (spec or {}).items():
+            name = key.removesuffix("_range")
+            if key not in allowed:
+                raise ValueError(f"unknown actuator key {key!r}; allowed: {allowed}")
+            if name in self.fixed or name in self.ranges:
+                raise ValueError(f"actuator {name!r} is given both fixed and as a range")
+            if key.endswith("_range"):
+                self.ranges[name] = ordered_pair(f"actuator {key}", value, QUANTITIES[name])
+            else:
+                self.fixed[name] = nonnegative(**{f"actuator {key}": value})[f"actuator {key}"]
+        for name in ("delay",):
+            for value in (self.fixed.get(name, 0), *self.ranges.get(name, ())):
+                if value != int(value):
+                    raise ValueError(f"actuator delay is a whole number of physics steps, got {value!r}")
+
+    @property
+    def ideal(self) -> bool:
+        """Whether this model leaves the actuator ideal (nothing set)."""
+        return not self.fixed and not self.ranges
+
+    def draw(self, rng: np.random.Generator) -> ActuatorDraw:
+        """An episode's actuator, drawn from the ranges with ``rng``."""
+        values: dict[str, Any] = {**IDEAL, **self.fixed}
+        for name, (low, high) in self.ranges.items():
+            values[name] = rng.integers(int(low), int(high) + 1) if name == "delay" else rng.uniform(low, high)
+        values = {name: int(value) if name == "delay" else float(value) for name, value in values.items()}
+        return ActuatorDraw(**values)
