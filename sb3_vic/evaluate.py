@@ -24,6 +24,7 @@ from rich.table import Table
 
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.evaluation import episode_metrics, evaluate_model, evaluation_env_id, run_config_of, summary
+from sb3_vic.plots import plt
 from sb3_vic.registration import robot_class
 
 
@@ -39,6 +40,45 @@ def labels(paths: list[Path]) -> list[str]:
     return [name if names.count(name) == 1 else f"{name} #{i + 1}" for i, name in enumerate(names)]
 
 
+def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> None:
+    """``--reality-gap`` or ``--robustness``: one model under each of the robot's conditions of ``kind``."""
+    try:
+        env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
+        env_id = evaluation_env_id(args.model, args.env, run_config_of(args.model))
+        robot = robot_class(env_id)
+        conditions = {"ideal": {}, **robot.reality_gaps} if kind == "reality_gap" else dict(robot.robustness)
+        results = {label: evaluate_model(args.model, env_id, {**env_kwargs, **overrides}, seeds)[1]
+                   for label, overrides in conditions.items()}
+    except (ConfigError, ValueError, TypeError) as error:
+        sys.exit(f"sb3_vic.evaluate: error: {error}")
+    out = args.out or args.model.parent / "evaluation"
+    out.mkdir(parents=True, exist_ok=True)
+    summaries = {label: summary([episode_metrics(e) for e in episodes]) for label, episodes in results.items()}
+    keys = [k for k in next(iter(summaries.values())) if not k.startswith("term/")]
+    title = (f"{kind.replace('_', ' ')}: {args.episodes} deterministic episodes, seeds {seeds[0]}-{seeds[-1]} "
+             "(means" + ("; in brackets the change against the ideal simulator)" if kind == "reality_gap" else ")"))
+    table = Table(title=title)
+    for column in ["condition", *keys]:
+        table.add_column(column, justify="left" if column == "condition" else "right")
+    baseline = summaries.get("ideal")
+    for label, values in summaries.items():
+        cells = [f"{values[k]:.3f}" + (f" ({values[k] - baseline[k]:+.3f})" if baseline and label != "ideal" else "")
+                 for k in keys]
+        table.add_row(label, *cells)
+    Console(width=250).print(table)
+    report = {label: {"overrides": conditions[label], "mean": summaries[label]} for label in conditions}
+    (out / f"{kind}.json").write_text(json.dumps({"env_id": env_id, "seeds": seeds, "conditions": report},
+                                                 indent=2, default=str) + "\n")
+    written = [f"{kind}.json"]
+    for label, episodes in results.items():
+        folder = out / kind / "".join(c if c.isalnum() or c in "-." else "_" for c in label)
+        folder.mkdir(parents=True, exist_ok=True)
+        for name, figure in episodes[0].robot.episode_figures({label: episodes[0].infos}, episodes[0].dt).items():
+            figure.savefig(folder / name, dpi=100)
+            plt.close(figure)
+    print(f"wrote {', '.join(written)} and a figure per condition under {out / kind} to {out}")
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m sb3_vic.evaluate", description=__doc__.split("\n")[0])
     parser.add_argument("--model", required=True, type=Path, help="a model .zip saved by sb3_vic.train")
@@ -50,10 +90,21 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--video", action="store_true", help="write video.gif of the first episode")
     parser.add_argument("--compare", nargs="+", type=Path, default=[], metavar="MODEL",
                         help="more models to run on the same seeds")
+    conditions = parser.add_mutually_exclusive_group()
+    conditions.add_argument("--reality-gap", action="store_true",
+                            help="run under the robot's actuator perturbations (delay, strength, friction) and print "
+                                 "how each metric changes against the ideal simulator")
+    conditions.add_argument("--robustness", action="store_true",
+                            help="run across the robot's uncertainty range (arm: 5 table heights; hopper: 3 grounds)")
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error("--episodes must be >= 1")
     seeds = list(range(args.seed, args.seed + args.episodes))
+    if args.reality_gap or args.robustness:
+        if args.compare or args.video:
+            parser.error("--reality-gap and --robustness evaluate one model, without --compare or --video")
+        run_conditions(args, seeds, "reality_gap" if args.reality_gap else "robustness")
+        return
     try:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
         paths = [args.model, *args.compare]

@@ -137,3 +137,29 @@ def test_compare_of_ids_with_different_terms_and_of_two_robots(runs, tmp_path, c
     assert "term/tracking" in capsys.readouterr().out
     with pytest.raises(SystemExit, match="--compare needs models of one robot, got HopperEnv, KukaCircleEnv"):
         evaluate(["--model", str(tracked), "--compare", str(runs["arm"] / "best_model.zip"), "--out", str(tmp_path)])
+
+
+def test_reality_gap_runs_the_robots_perturbations_and_reports_the_change(runs, tmp_path, capsys):
+    from sb3_vic.envs import HopperEnv
+
+    evaluate(["--model", str(runs["hopper"] / "final_model.zip"), "--episodes", "2", "--reality-gap",
+              "--out", str(tmp_path)])
+    report = json.loads((tmp_path / "reality_gap.json").read_text())
+    assert list(report["conditions"]) == ["ideal", *HopperEnv.reality_gaps]
+    assert report["conditions"]["delay 4 ms"]["overrides"] == {"actuator": {"delay": 4}}
+    ideal, delayed = report["conditions"]["ideal"]["mean"], report["conditions"]["delay 4 ms"]["mean"]
+    assert ideal["return"] != delayed["return"]  # the perturbation acted
+    printed = capsys.readouterr().out
+    assert "delay 4 ms" in printed and f"({delayed['return'] - ideal['return']:+.3f})" in printed
+    assert is_png(tmp_path / "reality_gap" / "delay_4_ms" / "impedance_profile.png")
+
+
+def test_robustness_runs_the_arm_across_table_heights_with_solved_and_a_figure_each(runs, tmp_path):
+    evaluate(["--model", str(runs["arm"] / "final_model.zip"), "--episodes", "1", "--robustness",
+              "--out", str(tmp_path)])
+    report = json.loads((tmp_path / "robustness.json").read_text())
+    assert list(report["conditions"]) == ["table 0.80 m", "table 0.85 m", "table 0.90 m", "table 0.95 m",
+                                          "table 1.00 m"]
+    for label, condition in report["conditions"].items():
+        assert {"solved", "circle_error", "in_contact"} <= set(condition["mean"])
+        assert is_png(tmp_path / "robustness" / label.replace(" ", "_") / "table_force.png")

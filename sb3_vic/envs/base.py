@@ -79,6 +79,12 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     nominal_posture: ClassVar[tuple[float, ...]]
     #: default kwargs of each parametrisation ("Torque", "FixedGain", "VariableGain") and of "Tracking"
     control_defaults: ClassVar[dict[str, dict[str, Any]]]
+    #: ``evaluate --reality-gap``: actuator perturbations (:mod:`~sb3_vic.envs.actuators`) by label
+    reality_gaps: ClassVar[dict[str, dict[str, Any]]] = {
+        "delay 1 step": {"actuator": {"delay": 1}}, "delay 4 steps": {"actuator": {"delay": 4}},
+        "motor 80 %": {"actuator": {"strength": 0.8}}}
+    #: ``evaluate --robustness``: env kwargs by label, across the task's uncertainty (none by default)
+    robustness: ClassVar[dict[str, dict[str, Any]]] = {}
     #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (README, "Learners")
     default_algo: ClassVar[str] = "td3"
     #: "solved", as ``{metric: (op, threshold)}`` with op ``"<"``, ``"<="``, ``">"`` or ``">="``: all must hold

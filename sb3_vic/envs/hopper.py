@@ -73,6 +73,16 @@ class HopperEnv(ImpedanceEnv):
     nominal_posture = (0.6, -1.2)  # rad: the bent stance the resets start around
     control_defaults = {"Torque": {}, "FixedGain": {"kp": 5.0}, "VariableGain": {"kp_range": (0.5, 10.0)},
                         "Tracking": {"k": 1.0}}
+    #: 1 ms physics steps; friction of about 2 % of the 2.5 Nm motors (no measured figures exist for the leg)
+    reality_gaps = {
+        "delay 1 ms": {"actuator": {"delay": 1}}, "delay 4 ms": {"actuator": {"delay": 4}},
+        "motor 80 %": {"actuator": {"strength": 0.8}},
+        "friction": {"actuator": {"coulomb": 0.05, "viscous": 0.005}},
+        "all of them (delay 2 ms)": {"actuator": {"delay": 2, "strength": 0.9, "coulomb": 0.05, "viscous": 0.005}},
+    }
+    #: the paper's hardware test: fixed grounds 5 cm below, at and 5 cm above the nominal floor
+    robustness = {f"ground {h:+.0f} cm": {"ground_range": (h / 100, h / 100), "randomize_ground": True}
+                  for h in (-5, 0, 5)}
     #: hopping: at least two hops per episode, of 0.1 m on average
     solved_criteria = {"hops": (">=", 2.0), "jump_height_mean": (">=", MIN_JUMP_HEIGHT)}
 

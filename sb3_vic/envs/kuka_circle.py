@@ -95,6 +95,15 @@ class KukaCircleEnv(ImpedanceEnv):
         "VariableGain": {"kp_range": (tuple(float(k) / 10 for k in KUKA_KP), tuple(2.0 * k for k in KUKA_KP))},
         "Tracking": {"k": 1.0},
     }
+    #: 2 ms physics steps; friction of about 1 % of the 100-176 Nm motors
+    reality_gaps = {
+        "delay 2 ms": {"actuator": {"delay": 1}}, "delay 10 ms": {"actuator": {"delay": 5}},
+        "motor 80 %": {"actuator": {"strength": 0.8}},
+        "friction": {"actuator": {"coulomb": 1.0, "viscous": 0.5}},
+        "all of them (delay 4 ms)": {"actuator": {"delay": 2, "strength": 0.9, "coulomb": 1.0, "viscous": 0.5}},
+    }
+    #: the table heights of KukaCircleHeight's range, one at a time
+    robustness = {f"table {h:.2f} m": {"table_height_range": (h, h)} for h in (0.8, 0.85, 0.9, 0.95, 1.0)}
     #: drawing the circle with the target force, over the episode after the approach
     solved_criteria = {"circle_error": ("<", 0.02), "force_error": ("<", 1.5), "in_contact": (">=", 0.9),
                        "link_contact": ("<=", 0.0)}
