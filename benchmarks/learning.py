@@ -30,7 +30,7 @@ COLUMNS = {  # metric key -> (column title, format)
     "Hopper": {"hops": ("hops / episode", ".1f"), "jump_height_mean": ("jump height (m)", ".3f"),
                "peak_force_bw": ("peak force (body weights)", ".1f")},
     "Kuka": {"circle_error": ("circle error (m)", ".3f"), "force_error": ("mean abs force error (N)", ".2f"),
-             "out_of_contact": ("out of contact", ".2f")},
+             "in_contact": ("in contact", ".2f"), "solved": ("solved", ".2f")},
 }
 
 

@@ -1,0 +1,78 @@
+"""Microseconds per call of an exported policy against a 1 kHz loop's 1 ms: ``python benchmarks/export_latency.py``.
+
+For each case (robot x parametrisation, the packaged TD3 networks, untrained: the time does not
+depend on the weights), it saves a run folder, exports it with ``sb3_vic.export`` and times
+batch-1 calls of the TorchScript file (torch, one thread), the ONNX file (onnxruntime, one
+thread) and, for reference, SB3's ``predict`` plus the wrapper's map. Prints the median and the
+99th percentile over ``--calls`` calls, after 200 warm-up calls.
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import onnxruntime as ort
+import torch
+from stable_baselines3.common.env_util import unwrap_wrapper
+
+from sb3_vic import runs
+from sb3_vic.export import export
+from sb3_vic.training import make_envs, new_model, run_config
+from sb3_vic.wrappers.control import ImpedanceAction
+
+CASES = ("Hopper-VariableGain-v0", "KukaCircle-Torque-v0", "KukaCircle-VariableGain-v0")
+
+
+def timings(call, calls: int) -> tuple[float, float]:
+    for _ in range(200):
+        call()
+    samples = []
+    for _ in range(calls):
+        start = time.perf_counter()
+        call()
+        samples.append(time.perf_counter() - start)
+    return float(np.median(samples) * 1e6), float(np.percentile(samples, 99) * 1e6)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--calls", type=int, default=5000)
+    args = parser.parse_args()
+    torch.set_num_threads(1)
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = options.inter_op_num_threads = 1
+    print("| env id | TorchScript median / p99 (us) | ONNX Runtime median / p99 (us) | SB3 predict + map (us) |")
+    print("|---|---|---|---|")
+    for case in CASES:
+        with tempfile.TemporaryDirectory() as tmp:
+            config = run_config("td3", case, seed=0)
+            env = make_envs(config, 0, 1)
+            model = new_model(config, env, device="cpu")
+            run = Path(tmp) / "run"
+            runs.claim(run, config)
+            model.save(run / "final_model.zip")
+            env.close()
+            out = export(run)
+            plain = gym.make(config["env_id"])
+            obs, _ = plain.reset(seed=0)
+            control = unwrap_wrapper(plain, ImpedanceAction)
+            q = plain.unwrapped.measured_q
+            obs_t, q_t = torch.from_numpy(obs[None]), torch.from_numpy(q[None])
+            scripted = torch.jit.load(str(out / "policy.pt"))
+            session = ort.InferenceSession(str(out / "policy.onnx"), options)
+            feed = {"obs": obs[None], "q": q[None]}
+            with torch.no_grad():
+                ts = timings(lambda: scripted(obs_t, q_t), args.calls)
+            ox = timings(lambda: session.run(None, feed), args.calls)
+            sb3 = timings(lambda: control.action(model.predict(obs, deterministic=True)[0]), args.calls)
+            plain.close()
+        print(f"| sb3_vic/{case} | {ts[0]:.0f} / {ts[1]:.0f} | {ox[0]:.0f} / {ox[1]:.0f} | {sb3[0]:.0f} / {sb3[1]:.0f} |")
+
+
+if __name__ == "__main__":
+    main()
