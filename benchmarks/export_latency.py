@@ -39,6 +39,33 @@ def timings(call, calls: int) -> tuple[float, float]:
     return float(np.median(samples) * 1e6), float(np.percentile(samples, 99) * 1e6)
 
 
+def measure(case: str, calls: int, options: ort.SessionOptions) -> list[tuple[float, float]]:
+    """(median, p99) us per call of the TorchScript file, the ONNX file and SB3's predict plus the map."""
+    with tempfile.TemporaryDirectory() as tmp:
+        config = run_config("td3", case, seed=0)
+        env = make_envs(config, 0, 1)
+        model = new_model(config, env, device="cpu")
+        run = Path(tmp) / "run"
+        runs.claim(run, config)
+        model.save(run / "final_model.zip")
+        env.close()
+        out = export(run)
+        plain = gym.make(config["env_id"])
+        obs, _ = plain.reset(seed=0)
+        control = unwrap_wrapper(plain, ImpedanceAction)
+        q = plain.unwrapped.measured_q
+        obs_t, q_t = torch.from_numpy(obs[None]), torch.from_numpy(q[None])
+        scripted = torch.jit.load(str(out / "policy.pt"))
+        session = ort.InferenceSession(str(out / "policy.onnx"), options)
+        feed = {"obs": obs[None], "q": q[None]}
+        with torch.no_grad():
+            result = [timings(lambda: scripted(obs_t, q_t), calls)]
+        result.append(timings(lambda: session.run(None, feed), calls))
+        result.append(timings(lambda: control.action(model.predict(obs, deterministic=True)[0]), calls))
+        plain.close()
+    return result
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--calls", type=int, default=5000)
@@ -49,29 +76,8 @@ def main() -> None:
     print("| env id | TorchScript median / p99 (us) | ONNX Runtime median / p99 (us) | SB3 predict + map (us) |")
     print("|---|---|---|---|")
     for case in CASES:
-        with tempfile.TemporaryDirectory() as tmp:
-            config = run_config("td3", case, seed=0)
-            env = make_envs(config, 0, 1)
-            model = new_model(config, env, device="cpu")
-            run = Path(tmp) / "run"
-            runs.claim(run, config)
-            model.save(run / "final_model.zip")
-            env.close()
-            out = export(run)
-            plain = gym.make(config["env_id"])
-            obs, _ = plain.reset(seed=0)
-            control = unwrap_wrapper(plain, ImpedanceAction)
-            q = plain.unwrapped.measured_q
-            obs_t, q_t = torch.from_numpy(obs[None]), torch.from_numpy(q[None])
-            scripted = torch.jit.load(str(out / "policy.pt"))
-            session = ort.InferenceSession(str(out / "policy.onnx"), options)
-            feed = {"obs": obs[None], "q": q[None]}
-            with torch.no_grad():
-                ts = timings(lambda: scripted(obs_t, q_t), args.calls)
-            ox = timings(lambda: session.run(None, feed), args.calls)
-            sb3 = timings(lambda: control.action(model.predict(obs, deterministic=True)[0]), args.calls)
-            plain.close()
-        print(f"| sb3_vic/{case} | {ts[0]:.0f} / {ts[1]:.0f} | {ox[0]:.0f} / {ox[1]:.0f} | {sb3[0]:.0f} / {sb3[1]:.0f} |")
+        cells = " | ".join(f"{median:.0f} / {p99:.0f}" for median, p99 in measure(case, args.calls, options))
+        print(f"| sb3_vic/{case} | {cells} |")
 
 
 if __name__ == "__main__":

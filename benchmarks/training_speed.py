@@ -32,12 +32,13 @@ TRAINING_ENV = "sb3_vic/Hopper-VariableGain-v0"  # the id every training compari
 
 
 def sb3_vic_fps(env: str, steps: int, hyperparams: list[str], threads: int = 1,
-                launcher: tuple[str, ...] = ("-m", "sb3_vic.train")) -> float:
-    """SB3's time/fps of an ``sb3_vic.train`` run; ``launcher`` is how Python starts it."""
+                launcher: tuple[str, ...] = ("-m", "sb3_vic.train"), checkpoint_freq: int = 10000) -> float:
+    """SB3's time/fps of an ``sb3_vic.train`` run (checkpoints included); ``launcher`` is how Python starts it."""
     with tempfile.TemporaryDirectory() as folder:
         subprocess.run([sys.executable, *launcher, "--algo", "td3", "--env", env, "-n", str(steps),
                         "--seed", "0", "--eval-freq", "-1", "--no-progress", "-f", folder,
-                        "--num-threads", str(threads), "--hyperparams", "learning_starts:1000", *hyperparams],
+                        "--checkpoint-freq", str(checkpoint_freq), "--num-threads", str(threads),
+                        "--hyperparams", "learning_starts:1000", *hyperparams],
                        check=True, capture_output=True)
         with open(next(Path(folder).rglob("progress.csv"))) as file:
             return float(list(csv.DictReader(file))[-1]["time/fps"])
@@ -62,6 +63,21 @@ def versus_zoo(env: str, steps: int, pairs: int) -> list[tuple[float, float]]:
     """(d): ``pairs`` times, ``sb3_vic.train`` and ``rl_zoo3.train`` side by side (one torch thread
     each), as (sb3_vic, rl_zoo3) time/fps pairs. Runs one after the other moved by 5-8% here."""
     return [side_by_side(partial(sb3_vic_fps, env, steps, []), partial(zoo_fps, env, steps, 1)) for _ in range(pairs)]
+
+
+def checkpoint_cost(env: str, steps: int, pairs: int) -> None:
+    """``pairs`` times, the default run (a checkpoint every 10k steps) beside one without periodic
+    checkpoints; prints their time/fps and the cost."""
+    results = [side_by_side(partial(sb3_vic_fps, env, steps, []), partial(sb3_vic_fps, env, steps, [],
+                                                                          checkpoint_freq=-1)) for _ in range(pairs)]
+    print(f"\nPeriodic checkpoints: TD3 on {env}, {steps} steps, a checkpoint every 10k steps (model, 200k-transition "
+          "replay buffer) against none, side by side, one torch thread each (SB3's time/fps)\n")
+    print("| with checkpoints | without | cost |")
+    print("|---|---|---|")
+    for with_, without in results:
+        print(f"| {with_:.0f} | {without:.0f} | {1 - with_ / without:.1%} |")
+    costs = sorted(1 - w / wo for w, wo in results)
+    print(f"\nmedian cost {statistics.median(costs):.1%}")
 
 
 def print_versus_zoo(env: str, steps: int, pairs: list[tuple[float, float]]) -> None:
@@ -110,7 +126,15 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=6000)
     parser.add_argument("--skip-sbx", action="store_true")
     parser.add_argument("--pairs", type=int, default=3, help="(d): sb3_vic.train / rl_zoo3.train pairs side by side")
+    parser.add_argument("--only", choices=["zoo", "checkpoints"], help="run only (d), or only the checkpoint cost")
+    parser.add_argument("--checkpoint-steps", type=int, default=20000)
     args = parser.parse_args()
+    if args.only == "zoo":
+        print_versus_zoo(args.env, args.steps, versus_zoo(args.env, args.steps, args.pairs))
+        return
+    if args.only == "checkpoints":
+        checkpoint_cost(args.env, args.checkpoint_steps, args.pairs)
+        return
     env, steps = args.env, args.steps
     default = partial(sb3_vic_fps, env, steps, [])
     levers = {
