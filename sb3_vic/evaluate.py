@@ -49,7 +49,7 @@ def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> Non
         conditions = {"ideal": {}, **robot.reality_gaps} if kind == "reality_gap" else dict(robot.robustness)
         results = {label: evaluate_model(args.model, env_id, {**env_kwargs, **overrides}, seeds)[1]
                    for label, overrides in conditions.items()}
-    except (ConfigError, ValueError, TypeError) as error:
+    except (ConfigError, ValueError) as error:
         sys.exit(f"sb3_vic.evaluate: error: {error}")
     out = args.out or args.model.parent / "evaluation"
     out.mkdir(parents=True, exist_ok=True)
@@ -114,7 +114,7 @@ def main(argv: list[str] | None = None) -> None:
             raise ConfigError(f"--compare needs models of one robot, got {', '.join(sorted(robots))}")
         results = {name: evaluate_model(path, env_id, env_kwargs, seeds, video=args.video and i == 0)
                    for i, (name, path, env_id) in enumerate(zip(labels(paths), paths, env_ids))}
-    except (ConfigError, ValueError, TypeError) as error:
+    except (ConfigError, ValueError) as error:
         sys.exit(f"sb3_vic.evaluate: error: {error}")
     out = args.out or args.model.parent / "evaluation"
     out.mkdir(parents=True, exist_ok=True)

@@ -18,6 +18,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import pybullet as p
+from stable_baselines3.common.env_util import unwrap_wrapper
 
 import sb3_vic  # noqa: F401  (registers the ids)
 from sb3_vic.config import ConfigError, parse_key_values
@@ -40,10 +41,8 @@ class CircleController:
 
     def __init__(self, env: gym.Env, hover_height: float | None = None, lookahead: float = 0.15,
                  force_gain: float = 0.02, stiffness_scale: float = 0.6) -> None:
-        control = env
-        while isinstance(control, gym.Wrapper) and not isinstance(control, VariableGainPD):
-            control = control.env
-        if not isinstance(control, VariableGainPD) or not isinstance(env.unwrapped, KukaCircleEnv):
+        control = unwrap_wrapper(env, VariableGainPD)
+        if control is None or not isinstance(env.unwrapped, KukaCircleEnv):
             raise TypeError("CircleController drives a KukaCircle env through VariableGainPD "
                             "(an id like sb3_vic/KukaCircle-VariableGain-v0)")
         self.control: VariableGainPD = control

@@ -80,7 +80,7 @@ def main(argv: list[str] | None = None) -> None:
             config, reason = resolve_config(args)
         gym.make(config["env_id"], **config["env_kwargs"]).close()  # fail early on bad env kwargs
         algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
-    except (ConfigError, ValueError, TypeError) as error:
+    except (ConfigError, ValueError) as error:
         sys.exit(f"sb3_vic.train: error: {error}")
     if args.device != "auto":
         try:

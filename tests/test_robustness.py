@@ -262,3 +262,14 @@ def test_same_seed_gives_identical_first_updates(tmp_path):
     initial = TD3("MlpPolicy", gym.make("sb3_vic/Hopper-VariableGain-Tracking-v0"), seed=5,
                   policy_kwargs={"net_arch": [64, 64]})
     assert not all(torch.equal(a, b) for a, b in zip(params[0], initial.policy.parameters()))  # it did train
+
+
+def test_a_malformed_run_config_is_reported_as_malformed_with_its_file_and_line(tmp_path):
+    main(["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "-n", "200", "-f", str(tmp_path), *FAST])
+    run = tmp_path / "td3" / "Hopper-Torque-v0_1"
+    (run / "config.yml").write_text("algo: td3\nenv_id: [unclosed\n")
+    for result in (cli("--resume", str(run)),
+                   subprocess.run([sys.executable, "-m", "sb3_vic.evaluate", "--model", str(run / "final_model.zip")],
+                                  capture_output=True, text=True)):
+        assert result.returncode != 0 and "Traceback" not in result.stderr
+        assert f"malformed YAML in {run / 'config.yml'}, line 3: " in result.stderr, result.stderr
