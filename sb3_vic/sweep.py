@@ -18,21 +18,28 @@ A sweep config is YAML::
         hyperparams: {noise_std: 0.2}             # optional, per arm
 
 The grid is algo x arms x env kwargs x seeds; each trial is one :func:`sb3_vic.training.train`
-run, in ``<out>/trials/<trial>/attempt_<n>/``. Trials run in parallel as Ray tasks, one CPU
-(and one torch thread) each by default; ``--address`` joins an existing cluster. A trial that
-raises is recorded with its error and retried once; the others go on. A finished trial has a
-``result.json``: running the sweep again skips it (resume) and never overwrites it, and refuses
-to go on if it finished with another config than the one now asked for. Ctrl-C cancels the
-running trials and keeps every finished one.
+run. Trials run in parallel as Ray tasks, one CPU (and one torch thread) each by default;
+``--address`` joins an existing cluster (a ``host:port`` where nothing answers is an error
+within 5 s). Each trial trains in a temporary folder of the node that runs it and sends its run
+folder back, which the driver unpacks into ``<out>/trials/<trial>/attempt_<n>/``: results reach
+the out folder from every node without a shared filesystem. A trial that raises, or whose worker
+or node dies, is recorded with its error and retried once; the others go on. A finished trial has
+a ``result.json`` (with the node it ran on and its final metrics): running the sweep again skips
+it (resume) and never overwrites it, and refuses to go on if it finished with another config than
+the one now asked for. Ctrl-C cancels the running trials and keeps every finished one.
 """
 
 from __future__ import annotations
 
 import argparse
+import io
 import itertools
 import json
 import os
+import socket
 import sys
+import tarfile
+import tempfile
 import time
 import traceback
 from dataclasses import dataclass
@@ -118,38 +125,74 @@ def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
                       {**trial.hyperparams, "n_timesteps": sweep["n_timesteps"]}, trial.env_kwargs)
 
 
-def run_trial(trial: Trial, config: dict[str, Any], folder: Path, attempt: int, eval_freq: int,
-              eval_episodes: int, threads: int) -> dict[str, Any]:
-    """Train one trial in ``folder/attempt_<n>``, then measure its final model on ``eval_episodes``
-    deterministic episodes (seeds from ``FINAL_SEED``): the record's ``final_metrics`` are their
-    means, ``solved`` being the fraction of episodes that meet the robot's ``solved_criteria``.
-    Returns the record (status ``done`` or ``failed``)."""
+def run_trial(trial: Trial, config: dict[str, Any], attempt: int, eval_freq: int, eval_episodes: int,
+              threads: int) -> dict[str, Any]:
+    """Train one trial, then measure its final model on ``eval_episodes`` deterministic episodes
+    (seeds from ``FINAL_SEED``): the record's ``final_metrics`` are their means, ``solved`` being
+    the fraction of episodes that meet the robot's ``solved_criteria``.
+
+    It runs wherever Ray puts it, in a temporary folder of that node, and returns its record
+    (status ``done`` or ``failed``, the node it ran on) with ``files``, the run folder as a
+    gzipped tar, which the driver unpacks into the sweep's out folder: no filesystem needs to be
+    shared between the nodes."""
+    import ray
     import torch
 
     from sb3_vic.evaluation import episode_metrics, evaluate_model, summary
     from sb3_vic.training import TrainOptions, train
 
     torch.set_num_threads(threads)
-    run_dir = folder / f"attempt_{attempt}"
-    run_dir.mkdir(parents=True, exist_ok=False)
     record = {"trial": trial.name, "arm": trial.arm, "seed": trial.seed, "attempt": attempt,
-              "run_dir": str(run_dir.relative_to(folder))}
+              "run_dir": f"attempt_{attempt}", "node": ray.get_runtime_context().get_node_id(),
+              "host": socket.gethostname()}
     start = time.time()
+    with tempfile.TemporaryDirectory() as tmp:
+        run_dir = Path(tmp) / record["run_dir"]
+        run_dir.mkdir()
+        try:
+            train(config, run_dir, TrainOptions(eval_freq, eval_episodes, checkpoint_freq=-1, progress_bar=False,
+                                                device="cpu"))
+            seeds = list(range(FINAL_SEED, FINAL_SEED + eval_episodes))
+            _, episodes = evaluate_model(run_dir / "final_model.zip", None, {}, seeds)
+            record.update(status="done", final_metrics=summary([episode_metrics(episode) for episode in episodes]))
+        except Exception as error:  # a crashing trial is recorded, never fatal to the sweep
+            (run_dir / "error.txt").write_text(traceback.format_exc())
+            record.update(status="failed", error=f"{type(error).__name__}: {error}")
+        record["seconds"] = time.time() - start
+        buffer = io.BytesIO()
+        with tarfile.open(fileobj=buffer, mode="w:gz") as tar:
+            tar.add(run_dir, arcname=record["run_dir"])
+    return {**record, "files": buffer.getvalue()}
+
+
+def store_trial(record: dict[str, Any], folder: Path) -> dict[str, Any]:
+    """Unpack a :func:`run_trial` record's files into the trial's ``folder``; a finished trial also gets
+    its ``result.json`` (written last and atomically: it marks the trial as finished). Returns the record
+    without its files."""
+    record = dict(record)
+    files = record.pop("files")
+    folder.mkdir(parents=True, exist_ok=True)
+    with tarfile.open(fileobj=io.BytesIO(files), mode="r:gz") as tar:
+        tar.extractall(folder, filter="data")
+    if record["status"] == "done":
+        atomic_write_text(folder / RESULT, json.dumps(record, indent=2) + "\n")
+    return record
+
+
+def check_reachable(address: str) -> None:
+    """ConfigError, within 5 s, if nothing listens at ``address`` (``host:port`` or ``ray://host:port``):
+    ray.init would otherwise retry for minutes."""
+    host, _, port = address.removeprefix("ray://").rpartition(":")
+    if not host or not port.isdigit():
+        raise ConfigError(f"--address must be host:port (or ray://host:port, or auto), got {address!r}")
     try:
-        train(config, run_dir, TrainOptions(eval_freq, eval_episodes, progress_bar=False, device="cpu"))
-        seeds = list(range(FINAL_SEED, FINAL_SEED + eval_episodes))
-        _, episodes = evaluate_model(run_dir / "final_model.zip", None, {}, seeds)
-        final_metrics = summary([episode_metrics(episode) for episode in episodes])
-    except Exception as error:  # a crashing trial is recorded, never fatal to the sweep
-        (run_dir / "error.txt").write_text(traceback.format_exc())
-        return {**record, "status": "failed", "error": f"{type(error).__name__}: {error}",
-                "seconds": time.time() - start}
-    result = {**record, "status": "done", "seconds": time.time() - start, "final_metrics": final_metrics}
-    atomic_write_text(folder / RESULT, json.dumps(result, indent=2) + "\n")
-    return result
+        socket.create_connection((host, int(port)), timeout=5).close()
+    except OSError as error:
+        raise ConfigError(f"cannot reach a Ray cluster at {address}: {error.strerror or error}; start one with "
+                          "`ray start --head` and pass the address it prints") from None
 
 
-TRIAL_KEYS = ("algo", "backend", "env_id", "seed", "env_kwargs", "hyperparams")
+TRIAL_KEYS = ("algo", "backend", "env_id", "seed", "env_kwargs", "env_defaults", "hyperparams")
 
 
 def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
@@ -165,6 +208,8 @@ def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
     saved.setdefault("backend", "sb3")  # the only backend before runs recorded theirs
     changes = []
     for key in TRIAL_KEYS:
+        if key == "env_defaults" and key not in saved:  # recorded since the arm's default target map changed
+            continue
         then, now = saved.get(key), wanted[key]
         if isinstance(then, dict) and isinstance(now, dict):
             changes += [f"{key}.{k}: {then.get(k)!r} then, {now.get(k)!r} now"
@@ -198,37 +243,44 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     if not pending:
         return counts
     if address:
+        if address != "auto":
+            check_reachable(address)
         ray.init(address=address, log_to_driver=False)
     else:
-        ray.init(num_cpus=local_cpus, include_dashboard=False, log_to_driver=False)
+        # "local": a new Ray of its own, even where another cluster runs on this machine (ray.init would join it)
+        ray.init(address="local", num_cpus=local_cpus, include_dashboard=False, log_to_driver=False)
     remote = ray.remote(num_cpus=cpus_per_trial)(run_trial)
     threads = max(int(cpus_per_trial), 1)
     eval_freq, eval_episodes = int(sweep.get("eval_freq", 10000)), int(sweep.get("eval_episodes", 5))
     failures: list[dict[str, Any]] = []
 
-    def submit(trial: Trial) -> Any:
-        folder = out / "trials" / trial.name
-        attempt = 1 + sum(1 for _ in folder.glob("attempt_*")) if folder.exists() else 1
-        return remote.remote(trial, configs[trial.name], folder.resolve(), attempt, eval_freq, eval_episodes,
-                             threads)
+    def submit(trial: Trial, attempt: int) -> Any:
+        return remote.remote(trial, configs[trial.name], attempt, eval_freq, eval_episodes, threads)
 
-    running = {submit(t): (t, 0) for t in pending}
+    def first_attempt(trial: Trial) -> int:
+        folder = out / "trials" / trial.name
+        return 1 + sum(1 for _ in folder.glob("attempt_*")) if folder.exists() else 1
+
+    running = {}
+    for trial in pending:
+        attempt = first_attempt(trial)
+        running[submit(trial, attempt)] = (trial, attempt, 0)
     try:
         with Live(_progress(counts, running), refresh_per_second=2, transient=False) as live:
             while running:
                 ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
                 for ref in ready:
-                    trial, tries = running.pop(ref)
+                    trial, attempt, tries = running.pop(ref)
                     try:
-                        record = ray.get(ref)
-                    except ray.exceptions.RayError as error:  # the worker itself died (e.g. a segfault)
-                        record = {"trial": trial.name, "arm": trial.arm, "seed": trial.seed, "status": "failed",
-                                  "error": f"{type(error).__name__}: {error}"[:2000]}
+                        record = store_trial(ray.get(ref), out / "trials" / trial.name)
+                    except ray.exceptions.RayError as error:  # the worker or its node died: nothing came back
+                        record = {"trial": trial.name, "arm": trial.arm, "seed": trial.seed, "attempt": attempt,
+                                  "status": "failed", "error": f"{type(error).__name__}: {error}"[:2000]}
                     if record["status"] == "done":
                         counts["done"] += 1
                     elif tries < retries:
                         failures.append(record)
-                        running[submit(trial)] = (trial, tries + 1)
+                        running[submit(trial, attempt + 1)] = (trial, attempt + 1, tries + 1)
                     else:
                         failures.append(record)
                         counts["failed"] += 1
@@ -248,7 +300,7 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     return counts
 
 
-def _progress(counts: dict[str, int], running: dict[Any, tuple[Trial, int]]) -> Table:
+def _progress(counts: dict[str, int], running: dict[Any, tuple[Trial, int, int]]) -> Table:
     table = Table(title="sweep")
     for column in ("total", "skipped (finished before)", "done", "running", "failed"):
         table.add_column(column, justify="right")

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 import torch
 from stable_baselines3.common.base_class import BaseAlgorithm
@@ -65,7 +66,10 @@ def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = No
                overrides: dict[str, Any] | None = None, env_kwargs: dict[str, Any] | None = None,
                backend: str = "sb3") -> dict[str, Any]:
     """The config :func:`train` runs: the id's entry of ``conf_file`` (default: the packaged
-    zoo config) with ``overrides``; raises ConfigError on an unknown algo, backend or id."""
+    zoo config) with ``overrides``; raises ConfigError on an unknown algo, backend or id.
+
+    It records ``env_kwargs`` (those given) and ``env_defaults`` (the id's registered defaults at
+    this time), so that a run says what it ran with even after a default changes."""
     algo_class(algo, backend)  # known, and SBX installed?
     env_id = resolve_env_id(env)
     path = Path(conf_file) if conf_file else packaged_config(algo)
@@ -74,7 +78,8 @@ def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = No
     if isinstance(n_timesteps, bool) or not isinstance(n_timesteps, (int, float)) or n_timesteps < 1:
         raise ConfigError(f"n_timesteps must be a positive number, got {n_timesteps!r}")
     return {"algo": algo, "backend": backend, "env_id": env_id, "seed": seed, "conf_file": str(path),
-            "env_kwargs": dict(env_kwargs or {}), "hyperparams": hyperparams, "sb3_vic_version": sb3_vic.__version__}
+            "env_kwargs": dict(env_kwargs or {}), "env_defaults": dict(gym.spec(env_id).kwargs),
+            "hyperparams": hyperparams, "sb3_vic_version": sb3_vic.__version__}
 
 
 def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:

@@ -1,3 +1,9 @@
+import os
+
+# Ray on the loopback only, in every test: without it Ray addresses its own nodes by this machine's
+# network IP (ray._private.services.get_node_ip_address), and a cluster bound to 127.0.0.1 is unreachable.
+os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
+
 import numpy as np
 import pytest
 

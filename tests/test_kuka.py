@@ -144,7 +144,8 @@ def test_reward_signs_and_scripted_beats_random_and_hovering():
     for info in infos + random_infos:
         t = info["reward_terms"]
         assert t["contact"] >= 0 and all(t[k] <= 0 for k in t if k != "contact")
-    assert scripted > 50 and scripted > hovering + 200 and scripted > random_rewards.sum() + 1000
+    # random relative targets (the default map) random-walk near the start: about -900, not the range map's -2,900
+    assert scripted > 50 and scripted > hovering + 200 and scripted > random_rewards.sum() + 500
 
 
 def test_other_link_contact_penalty_fires():

@@ -34,10 +34,26 @@ def test_relative_map_moves_from_the_measured_position_and_stays_within_the_limi
     np.testing.assert_allclose(env.target_action(q + [0.1, -0.2]), [0.5, -1.0])
 
 
-def test_range_map_is_the_default_and_spans_the_joint_limits(hopper):
+def test_range_map_is_the_wrappers_default_and_spans_the_joint_limits(hopper):
     env = VariableGainPD(hopper, kp_range=(0.5, 10.0))
     assert env.target_map == "range"
     np.testing.assert_allclose(env.action(np.array([-1.0, 1.0, 0.0, 0.0]))["q_des"], [-1.2, 2.4])
+
+
+def test_the_arm_ids_default_to_the_relative_map_and_still_give_the_range_map_on_request():
+    from sb3_vic.envs.kuka_circle import LWR_JOINT_LIMITS
+
+    for control, n in (("FixedGain", 7), ("VariableGain", 14)):
+        relative = gym.make(f"sb3_vic/KukaCircleHeight-{control}-v0")
+        relative.reset(seed=0)
+        q = relative.unwrapped.measured_q
+        np.testing.assert_allclose(relative.step(np.ones(n))[4]["q_des"], q + 0.1)
+        full = gym.make(f"sb3_vic/KukaCircleHeight-{control}-v0", target_map="range")
+        full.reset(seed=0)
+        np.testing.assert_allclose(full.step(np.ones(n))[4]["q_des"], LWR_JOINT_LIMITS)
+    hopper = gym.make("sb3_vic/Hopper-FixedGain-v0")
+    hopper.reset(seed=0)
+    np.testing.assert_allclose(hopper.step(np.ones(2))[4]["q_des"], [1.2, 2.4])  # the hopper keeps the range map
 
 
 @pytest.mark.parametrize("kwargs, message", [
@@ -47,7 +63,6 @@ def test_range_map_is_the_default_and_spans_the_joint_limits(hopper):
     ({"target_map": "relative", "target_span": 0.0}, "target_span must be finite and > 0"),
     ({"target_map": "relative", "target_span": -0.1}, "target_span must be finite and > 0"),
     ({"target_map": "nominal"}, "target_map='nominal' needs target_span"),
-    ({"target_span": 0.3}, "target_span is for the 'nominal' and 'relative' target maps"),
 ])
 def test_bad_target_maps_are_one_line_value_errors(hopper, kwargs, message):
     with pytest.raises(ValueError, match=message):

@@ -89,10 +89,14 @@ class KukaCircleEnv(ImpedanceEnv):
     joint_names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7")
     damping_ratio = KUKA_DAMPING
     nominal_posture = tuple(HOME.tolist())
+    #: targets q + a * 0.1 rad: on KukaCircleHeight with variable gains (TD3, 60k steps, 3 seeds) the final
+    #: evaluation returns were -48 (-85 to -2) against -750 for the joint-range map; HOME +- 0.5 rad scored
+    #: -9 but leaves circle points 1.5-3.1 cm out of reach (docs/TARGET_MAPS.md)
     control_defaults = {
         "Torque": {},
-        "FixedGain": {"kp": KUKA_KP},
-        "VariableGain": {"kp_range": (tuple(float(k) / 10 for k in KUKA_KP), tuple(2.0 * k for k in KUKA_KP))},
+        "FixedGain": {"kp": KUKA_KP, "target_map": "relative", "target_span": 0.1},
+        "VariableGain": {"kp_range": (tuple(float(k) / 10 for k in KUKA_KP), tuple(2.0 * k for k in KUKA_KP)),
+                         "target_map": "relative", "target_span": 0.1},
         "Tracking": {"k": 1.0},
     }
     #: 2 ms physics steps; friction of about 1 % of the 100-176 Nm motors

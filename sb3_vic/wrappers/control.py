@@ -96,7 +96,8 @@ class PositionTargets(ImpedanceAction):
     Args:
         target_map: ``"range"``, ``"nominal"`` or ``"relative"`` (module docstring).
         target_span: half-width of the ``"nominal"`` and ``"relative"`` maps, rad, > 0, scalar
-            or per joint; ``"nominal"`` must stay within the joint limits.
+            or per joint; ``"nominal"`` must stay within the joint limits. ``"range"`` spans the
+            joint limits and ignores it, so ``target_map="range"`` alone asks an id for that map.
     """
 
     has_position_targets = True
@@ -107,10 +108,7 @@ class PositionTargets(ImpedanceAction):
             raise ValueError(f"target_map must be one of {', '.join(map(repr, TARGET_MAPS))}, got {target_map!r}")
         self.target_map = target_map
         n = self.n_joints
-        if target_map == "range":
-            if target_span is not None:
-                raise ValueError(f"target_span is for the 'nominal' and 'relative' target maps; 'range' spans the "
-                                 f"joint limits, got target_span={target_span!r}")
+        if target_map == "range":  # target_span is the other maps' (an id's default may carry one)
             self.target_center, self.target_span = (self.q_high + self.q_low) / 2, (self.q_high - self.q_low) / 2
             return
         if target_span is None:
@@ -132,6 +130,10 @@ class PositionTargets(ImpedanceAction):
             q = self.get_wrapper_attr("measured_q")
             return np.clip(q + a * self.target_span, self.q_low, self.q_high)
         return self.target_center + a * self.target_span
+
+    def target_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """The lowest and highest desired positions (rad) an action can command in the current state."""
+        return self.joint_targets(-np.ones(self.n_joints)), self.joint_targets(np.ones(self.n_joints))
 
     def target_action(self, q_des: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`joint_targets` (in the current state), clipped to ``[-1, 1]``."""
