@@ -92,3 +92,15 @@ def test_the_default_is_the_ideal_actuator(hopper):
 def test_bad_actuators_are_one_line_value_errors(spec, message):
     with pytest.raises(ValueError, match=message):
         gym.make("sb3_vic/Hopper-Torque-v0", actuator=spec)
+
+
+def test_the_torque_speed_envelope_can_be_set_or_randomised_for_any_robot():
+    """Driving a joint the way it moves at half the no-load speed leaves half the torque."""
+    env = KukaCircleEnv(decimation=1, actuator={"max_joint_velocity_range": (2.0, 2.0)})
+    env.reset(seed=0)
+    assert env.actuator.max_joint_velocity == 2.0
+    p.resetJointState(env.robot, 0, 0.0, 1.0, physicsClientId=env._client)  # a1 at 1 rad/s
+    command = {"q_des": np.zeros(7), "kp": np.zeros(7), "kd": np.zeros(7), "tau_ff": np.full(7, 1000.0)}
+    info = env.step(command)[4]
+    assert info["tau"][0] == pytest.approx(176.0 * (1.0 - 1.0 / 2.0), rel=1e-6)
+    env.close()

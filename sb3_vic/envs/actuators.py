@@ -8,8 +8,10 @@ Isaac Lab's ``DelayedPDActuator`` and motor-strength randomisation do. At each p
     tau_motor     = strength * law(command used, q, dq)             # within the torque-speed envelope
     tau_joint     = tau_motor - coulomb * sign(dq) - viscous * dq    # what the joint receives
 
-Each quantity is fixed (``delay=2``) or drawn uniformly at every reset from a range
-(``delay_range=(0, 2)``, integers inclusive for the delay). All are off by default.
+``max_joint_velocity`` (rad/s) replaces the robot's own torque-speed envelope (the law's
+``tau_lim(dq)``) for the episode. Each quantity is fixed (``delay=2``) or drawn uniformly at every
+reset from a range (``delay_range=(0, 2)``, integers inclusive for the delay). All are off by
+default.
 """
 
 from __future__ import annotations
@@ -22,18 +24,20 @@ import numpy as np
 from sb3_vic.envs.checks import nonnegative, ordered_pair
 
 #: the actuator kwarg's keys (each quantity, fixed or as ``<name>_range``) and their minimum
-QUANTITIES = {"delay": 0, "strength": 0.0, "coulomb": 0.0, "viscous": 0.0}
-IDEAL = {"delay": 0, "strength": 1.0, "coulomb": 0.0, "viscous": 0.0}
+QUANTITIES = {"delay": 0, "strength": 0.0, "coulomb": 0.0, "viscous": 0.0, "max_joint_velocity": 1e-6}
+IDEAL = {"delay": 0, "strength": 1.0, "coulomb": 0.0, "viscous": 0.0, "max_joint_velocity": None}
 
 
 @dataclass(frozen=True)
 class ActuatorDraw:
-    """One episode's actuator: ``delay`` (physics steps), ``strength`` (x), ``coulomb`` (Nm), ``viscous`` (Nm s/rad)."""
+    """One episode's actuator: ``delay`` (physics steps), ``strength`` (x), ``coulomb`` (Nm), ``viscous``
+    (Nm s/rad) and ``max_joint_velocity`` (rad/s; None: the robot's own envelope)."""
 
     delay: int = 0
     strength: float = 1.0
     coulomb: float = 0.0
     viscous: float = 0.0
+    max_joint_velocity: float | None = None
 
     def joint_torque(self, tau_motor: list[float], dq: list[float]) -> list[float]:
         """The torque each joint receives (Nm) for the motor's ``tau_motor`` (Nm) at velocities ``dq`` (rad/s)."""
@@ -51,7 +55,7 @@ class ActuatorModel:
     Example:
         >>> model = ActuatorModel({"delay_range": (0, 2), "coulomb": 0.05})
         >>> model.draw(np.random.default_rng(0))
-        ActuatorDraw(delay=2, strength=1.0, coulomb=0.05, viscous=0.0)
+        ActuatorDraw(delay=2, strength=1.0, coulomb=0.05, viscous=0.0, max_joint_velocity=None)
     """
 
     def __init__(self, spec: dict[str, Any] | None = None) -> None:
@@ -71,6 +75,8 @@ class ActuatorModel:
                 self.ranges[name] = ordered_pair(f"actuator {key}", value, QUANTITIES[name])
             else:
                 self.fixed[name] = nonnegative(**{f"actuator {key}": value})[f"actuator {key}"]
+                if name == "max_joint_velocity" and self.fixed[name] == 0:
+                    raise ValueError("actuator max_joint_velocity must be > 0 rad/s")
         for name in ("delay",):
             for value in (self.fixed.get(name, 0), *self.ranges.get(name, ())):
                 if value != int(value):
@@ -86,5 +92,6 @@ class ActuatorModel:
         values: dict[str, Any] = {**IDEAL, **self.fixed}
         for name, (low, high) in self.ranges.items():
             values[name] = rng.integers(int(low), int(high) + 1) if name == "delay" else rng.uniform(low, high)
-        values = {name: int(value) if name == "delay" else float(value) for name, value in values.items()}
+        values = {name: int(value) if name == "delay" else value if value is None else float(value)
+                  for name, value in values.items()}
         return ActuatorDraw(**values)

@@ -276,8 +276,9 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             raise RuntimeError(f"call reset() before step(): {type(self).__name__} sets up its world in reset")
         self._hold_command(action)
         self._before_env_step()
-        cid, body, joints, v_max = self._client, self.robot, self.joint_ids, self._speed_limit
         actuator, recent = self.actuator, self._recent_commands
+        v_max = self._speed_limit if actuator.max_joint_velocity is None else actuator.max_joint_velocity
+        cid, body, joints = self._client, self.robot, self.joint_ids
         ideal = actuator == IDEAL_ACTUATOR
         for _ in range(self.decimation):
             q, dq = self._joint_lists()
