@@ -249,7 +249,8 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     else:
         # "local": a new Ray of its own, even where another cluster runs on this machine (ray.init would join it)
         ray.init(address="local", num_cpus=local_cpus, include_dashboard=False, log_to_driver=False)
-    remote = ray.remote(num_cpus=cpus_per_trial)(run_trial)
+    # a trial whose worker or node dies is re-run by Ray itself (max_retries), one that raises by the loop below
+    remote = ray.remote(num_cpus=cpus_per_trial, max_retries=retries)(run_trial)
     threads = max(int(cpus_per_trial), 1)
     eval_freq, eval_episodes = int(sweep.get("eval_freq", 10000)), int(sweep.get("eval_episodes", 5))
     failures: list[dict[str, Any]] = []

@@ -74,10 +74,10 @@ def test_a_node_that_dies_mid_sweep_loses_only_its_running_trial_which_is_retrie
     counts = run_sweep(sweep, address=head.address)
     killer.join()
     assert counts["done"] == 2 and counts["failed"] == 0
-    failures = [json.loads(line) for line in (tmp_path / "sweep" / "failures.jsonl").read_text().splitlines()]
-    assert len(failures) == 1 and failures[0]["attempt"] == 1  # the trial that ran on the removed node
-    retried = {r["trial"]: r for r in records(tmp_path)}[failures[0]["trial"]]
-    assert retried["attempt"] == 2 and retried["node"] == head.node_id
+    done = records(tmp_path)
+    # the trial on the removed node was lost and run again on the head, after the head's own trial
+    assert [r["node"] for r in done] == [head.head_node.node_id] * 2
+    assert len(done) == 2 and all(r["attempt"] == 1 for r in done)  # Ray re-ran it: not a failure of the trial
 
 
 def test_an_unreachable_address_is_a_one_line_error_within_30_s(tmp_path):
