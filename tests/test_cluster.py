@@ -66,7 +66,7 @@ def test_a_node_that_dies_mid_sweep_loses_only_its_running_trial_which_is_retrie
     def remove_the_second_node_while_both_trials_run():
         while not ray.is_initialized():
             time.sleep(0.2)
-        time.sleep(15.0)  # Ray schedules both trials at once, one per node; each takes about a minute
+        time.sleep(10.0)  # Ray schedules both trials at once, one per node; each takes 20-60 s here
         head.remove_node(worker)
 
     killer = threading.Thread(target=remove_the_second_node_while_both_trials_run)

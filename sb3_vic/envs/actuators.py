@@ -42,7 +42,7 @@ class ActuatorDraw:
     def joint_torque(self, tau_motor: list[float], dq: list[float]) -> list[float]:
         """The torque each joint receives (Nm) for the motor's ``tau_motor`` (Nm) at velocities ``dq`` (rad/s)."""
         c, v = self.coulomb, self.viscous
-        return [t - c * float(np.sign(w)) - v * w for t, w in zip(tau_motor, dq)]
+        return [t - c * ((w > 0.0) - (w < 0.0)) - v * w for t, w in zip(tau_motor, dq)]
 
 
 class ActuatorModel:

@@ -85,7 +85,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         "motor 80 %": {"actuator": {"strength": 0.8}}}
     #: ``evaluate --robustness``: env kwargs by label, across the task's uncertainty (none by default)
     robustness: ClassVar[dict[str, dict[str, Any]]] = {}
-    #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (README, "Learners")
+    #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (README, "Train from the command line")
     default_algo: ClassVar[str] = "td3"
     #: "solved", as ``{metric: (op, threshold)}`` with op ``"<"``, ``"<="``, ``">"`` or ``">="``: all must hold
     solved_criteria: ClassVar[dict[str, tuple[str, float]]]
@@ -120,14 +120,13 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             raise ValueError(f"divergence_velocity must be > 0 rad/s, got {divergence_velocity!r}")
         self.divergence_velocity = float(divergence_velocity)
         self.actuator_model = ActuatorModel(actuator)
-        self.actuator = ActuatorDraw()  # this episode's, drawn at each reset
+        self.actuator = IDEAL_ACTUATOR  # this episode's, drawn at each reset
         self.q_low = np.asarray(q_low, dtype=np.float64)
         self.q_high = np.asarray(q_high, dtype=np.float64)
         self.n_joints = self.q_low.shape[0]
         if len(self.joint_names) != self.n_joints or len(self.nominal_posture) != self.n_joints:
             raise ValueError(f"{type(self).__name__} has {self.n_joints} joints but {len(self.joint_names)} "
-                             f"joint_names "
-                             f"and a nominal_posture of {len(self.nominal_posture)}")
+                             f"joint_names and a nominal_posture of {len(self.nominal_posture)}")
         self.tau_max = np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (self.n_joints,)).copy()
         if not np.all(np.isfinite(self.tau_max) & (self.tau_max > 0)):
             raise ValueError(f"tau_max must be finite and > 0, got {tau_max!r}")
@@ -279,14 +278,11 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         actuator, recent = self.actuator, self._recent_commands
         v_max = self._speed_limit if actuator.max_joint_velocity is None else actuator.max_joint_velocity
         cid, body, joints = self._client, self.robot, self.joint_ids
-        ideal = actuator == IDEAL_ACTUATOR
         for _ in range(self.decimation):
             q, dq = self._joint_lists()
             recent.append(self._held)
-            tau = impedance_law(recent[0], q, dq, self._feedforward_torque(q), v_max)
-            if not ideal:
-                tau = [actuator.strength * t for t in tau]
-            tau_joint = tau if ideal else actuator.joint_torque(tau, dq)
+            tau = [actuator.strength * t for t in impedance_law(recent[0], q, dq, self._feedforward_torque(q), v_max)]
+            tau_joint = actuator.joint_torque(tau, dq)
             p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau_joint, physicsClientId=cid)
             p.stepSimulation(physicsClientId=cid)
             self._after_physics_step(tau)
