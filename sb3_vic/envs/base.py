@@ -355,8 +355,8 @@ def impedance_law(
         tau_comp: the robot's own feedforward torque, Nm.
         max_joint_velocity: the motors' no-load speed, rad/s; ``math.inf`` for no envelope.
 
-    It runs at every physics step on plain floats: in NumPy it cost 45 us more per hopper env
-    step (16 physics steps), 1.4 % of a TD3 training step here (BENCHMARKS.md).
+    It runs at every physics step on plain floats: the same law in NumPy cost 25 us a call
+    against 1.3-2.9, 12 % of a TD3 training step on the hopper (``benchmarks/law_cost.py``).
     """
     tau = []
     for (q_des, kp, kd, tau_ff, tau_max), qi, dqi, ci in zip(held, q, dq, tau_comp):
