@@ -238,7 +238,7 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
         check_unchanged(out / "trials" / trial.name, configs[trial.name])
     pending = [t for t in trials if t not in finished]
     (out / "trials").mkdir(parents=True, exist_ok=True)
-    (out / "sweep.yml").write_text(yaml.safe_dump(sweep, sort_keys=False))
+    atomic_write_text(out / "sweep.yml", yaml.safe_dump(sweep, sort_keys=False))
     counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0, "running": 0}
     if not pending:
         return counts
