@@ -51,12 +51,29 @@ def rollout(model: BaseAlgorithm, env_id: str, seed: int, env_kwargs: dict[str, 
 
 
 def episode_metrics(episode: Episode) -> dict[str, float]:
-    """The return, each reward term's sum (``term/<name>``), the robot's own metrics and ``solved`` (0 or 1)."""
+    """The return, each reward term's sum (``term/<name>``), the robot's own metrics, ``solved`` (0 or 1)
+    and the command's chatter (:func:`command_chatter`)."""
     metrics = {"return": episode.episode_return}
     for name in episode.infos[0]["reward_terms"]:
         metrics[f"term/{name}"] = float(sum(info["reward_terms"][name] for info in episode.infos))
     robot_metrics = episode.robot.episode_metrics(episode.infos, episode.dt)
-    return {**metrics, **robot_metrics, "solved": float(episode.robot.solved(robot_metrics))}
+    return {**metrics, **robot_metrics, "solved": float(episode.robot.solved(robot_metrics)),
+            **command_chatter(episode.infos)}
+
+
+def command_chatter(infos: list[dict[str, Any]]) -> dict[str, float]:
+    """How much the command jumps between consecutive env steps, averaged over steps and joints:
+
+    - ``gain_chatter``: mean ``|Kp_t - Kp_{t-1}|`` over the episode's mean ``Kp`` (1 is a change as
+      large as the gain itself at every step; 0 for constant gains and for torque control);
+    - ``target_chatter``: mean ``|q_des_t - q_des_{t-1}|``, rad per env step.
+    """
+    kp, q_des = (np.array([info[key] for info in infos]) for key in ("kp", "q_des"))
+    if len(infos) < 2:
+        return {"gain_chatter": 0.0, "target_chatter": 0.0}
+    mean_kp = kp.mean()
+    return {"gain_chatter": float(np.abs(np.diff(kp, axis=0)).mean() / mean_kp) if mean_kp > 0 else 0.0,
+            "target_chatter": float(np.abs(np.diff(q_des, axis=0)).mean())}
 
 
 def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]

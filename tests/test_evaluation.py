@@ -1,5 +1,6 @@
 """Hop metrics on hand-made episodes."""
 
+import numpy as np
 import pytest
 
 from sb3_vic.envs.hopper import BODY_WEIGHT, HopperEnv
@@ -28,4 +29,72 @@ def test_two_hops_and_a_bounce():
 
 def test_standing_has_no_hops():
     m = hop_metrics(steps("g" * 50, [0.3] * 50, force=BODY_WEIGHT), 0.016)
+    landing = m.pop("landing_ratio")
     assert m == {"hops": 0.0, "jump_height_mean": 0.0, "jump_height_max": 0.0, "peak_force_bw": pytest.approx(1.0)}
+    assert np.isnan(landing)  # no landing to compare
+
+
+def test_landing_ratio_is_the_stance_peak_over_the_passive_legs_for_the_same_fall():
+    from sb3_vic.envs.hopper import landing_ratios
+
+    curve = (np.array([0.0, 0.1, 0.2]), np.array([2.0, 8.0, 10.0]))
+    dt = 0.016
+    infos = (steps("ggg", [0.30] * 3, force=2 * BODY_WEIGHT)
+             + steps("a" * 10, [0.35] * 9 + [0.45])  # apex 0.45 m
+             + [{"in_contact": True, "base_height": 0.30, "contact_force": 12 * BODY_WEIGHT},
+                {"in_contact": True, "base_height": 0.28, "contact_force": 18 * BODY_WEIGHT}]
+             + steps("a" * 10, [0.40] * 10)  # apex 0.40 m, landing on the episode's last step
+             + [{"in_contact": True, "base_height": 0.35, "contact_force": 5 * BODY_WEIGHT}])
+    # falls 0.45 - 0.30 = 0.15 m (reference 9 body weights) and 0.40 - 0.35 = 0.05 m (reference 5)
+    assert landing_ratios(infos, dt, curve) == pytest.approx([18 / 9, 5 / 5])
+    assert hop_metrics(infos, dt)["landing_ratio"] > 0
+
+
+def test_a_passive_drop_lands_at_a_ratio_of_one():
+    from sb3_vic.envs.hopper import DROP_HEIGHTS, passive_landing_curve
+
+    falls, peaks = passive_landing_curve()
+    assert len(falls) == len(DROP_HEIGHTS) and np.all(np.diff(falls) > 0) and np.all(np.diff(peaks) >= 0)
+    np.testing.assert_allclose(falls, DROP_HEIGHTS, atol=0.005)  # the base falls as far as the foot
+    assert 2.0 < peaks[0] < peaks[-1] < 40.0
+
+
+@pytest.mark.parametrize("curve", [([0.1, 0.0], [1.0, 2.0]), ([0.0, 0.1], [2.0, 1.0]), ([0.0, 0.1], [0.0, 1.0]),
+                                   ([0.0], [1.0]), ([0.0, np.nan], [1.0, 2.0])])
+def test_a_malformed_reference_curve_is_a_one_line_error(curve):
+    from sb3_vic.envs.hopper import landing_ratios
+
+    with pytest.raises(ValueError, match="a landing reference curve is two equal-length sequences"):
+        landing_ratios(steps("g", [0.3]), 0.016, curve)
+
+
+def test_command_chatter_against_a_hand_computation():
+    from sb3_vic.evaluation import command_chatter
+
+    infos = [{"kp": np.array([1.0, 10.0]), "q_des": np.array([0.0, 0.0])},
+             {"kp": np.array([3.0, 10.0]), "q_des": np.array([0.2, -0.4])},
+             {"kp": np.array([1.0, 10.0]), "q_des": np.array([0.2, -0.4])}]
+    chatter = command_chatter(infos)
+    # |dKp|: (2, 0), (2, 0) -> mean 1; mean Kp (1 + 10 + 3 + 10 + 1 + 10) / 6 = 35 / 6
+    assert chatter["gain_chatter"] == pytest.approx(1.0 / (35 / 6))
+    assert chatter["target_chatter"] == pytest.approx((0.2 + 0.4 + 0 + 0) / 4)
+    torque = [{"kp": np.zeros(2), "q_des": np.zeros(2)}] * 3
+    assert command_chatter(torque) == {"gain_chatter": 0.0, "target_chatter": 0.0}
+
+
+def test_optional_smoothness_terms_penalise_command_changes_and_refuse_negative_weights():
+    import gymnasium as gym
+
+    env = gym.make("sb3_vic/Hopper-VariableGain-v0", target_smoothness_weight=2.0, gain_smoothness_weight=0.5)
+    env.reset(seed=0)
+    first = env.step(np.array([0.0, 0.0, -1.0, -1.0]))[4]
+    assert first["reward_terms"]["target_smoothness"] == 0.0  # no command before the first
+    second = env.step(np.array([0.5, 0.0, 1.0, -1.0]))[4]
+    dq = second["q_des"] - first["q_des"]
+    dk = second["kp"] - first["kp"]
+    assert second["reward_terms"]["target_smoothness"] == pytest.approx(-2.0 * np.sum(dq ** 2))
+    assert second["reward_terms"]["gain_smoothness"] == pytest.approx(-0.5 * np.sum(dk ** 2))
+    assert "target_smoothness" not in gym.make("sb3_vic/Hopper-VariableGain-v0").reset(seed=0)[1].get(
+        "reward_terms", {})
+    with pytest.raises(ValueError, match="gain_smoothness_weight must be a finite number >= 0, got -1.0"):
+        gym.make("sb3_vic/Hopper-VariableGain-v0", gain_smoothness_weight=-1.0)

@@ -37,7 +37,8 @@ def test_short_training_writes_models_evaluations_config_and_tensorboard(tmp_pat
     events.Reload()
     tags = set(events.Tags()["scalars"])
     assert {"rollout/ep_rew_mean", "reward_terms/height", "reward_terms/impact", "impedance/kp_mean_0",
-            "impedance/target_error_1", "eval/mean_reward"} <= tags
+            "impedance/target_error_1", "eval/mean_reward", "eval_metrics/hops", "eval_metrics/peak_force_bw",
+            "eval_metrics/solved", "eval_metrics/gain_chatter"} <= tags
     kp_values = [e.value for e in events.Scalars("impedance/kp_mean_0")]
     assert all(0.5 <= v <= 10.0 for v in kp_values)
 

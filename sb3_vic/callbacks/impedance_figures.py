@@ -9,7 +9,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import Figure
 
 from sb3_vic import plots
-from sb3_vic.evaluation import rollout
+from sb3_vic.evaluation import episode_metrics, rollout
 
 TEXT_FORMATS = ("stdout", "log", "json", "csv")  # a figure or histogram goes to TensorBoard only
 
@@ -19,8 +19,10 @@ class ImpedanceFigureCallback(BaseCallback):
 
     Meant as ``EvalCallback(callback_after_eval=...)``. It logs the robot's first figure
     (:meth:`~sb3_vic.envs.ImpedanceEnv.episode_figures`: the hopper's ``eval/impedance_profile``,
-    the arm's ``eval/table_force``) as an image, and per-joint histograms ``eval/kp_<j>`` and
-    ``eval/q_des_<j>`` of the episode's gains (Nm/rad) and targets (rad).
+    the arm's ``eval/table_force``) as an image, the robot's metrics of that episode, ``solved``
+    and the command's chatter as ``eval_metrics/<name>`` scalars (the hopper's ``landing_ratio``
+    among them), and per-joint histograms ``eval/kp_<j>`` and ``eval/q_des_<j>`` of the episode's
+    gains (Nm/rad) and targets (rad).
 
     Args:
         env_id: the id to roll out (a fresh env each time).
@@ -37,6 +39,9 @@ class ImpedanceFigureCallback(BaseCallback):
                           normalizer=self.model.get_vec_normalize_env())
         name, figure = next(iter(episode.robot.episode_figures({"policy": episode.infos}, episode.dt).items()))
         self.logger.record(f"eval/{name.removesuffix('.png')}", Figure(figure, close=True), exclude=TEXT_FORMATS)
+        for metric, value in episode_metrics(episode).items():  # the robot's metrics, solved and chatter
+            if not metric.startswith(("term/", "return")) and np.isfinite(value):
+                self.logger.record(f"eval_metrics/{metric}", value)
         kp, q_des = plots.series(episode.infos, "kp"), plots.series(episode.infos, "q_des")
         for j in range(kp.shape[1]):
             if np.any(kp[:, j] > 0):

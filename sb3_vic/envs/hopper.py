@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from importlib import resources
 from typing import Any
 
@@ -22,6 +23,10 @@ FOOT_STIFFNESS, FOOT_DAMPING = 2.0e4, 150.0  # N/m and N s/m of the foot's rubbe
 MIN_FLIGHT_TIME = 0.1
 #: m, the least mean jump height of a hopping episode (a fresh policy can bounce)
 MIN_JUMP_HEIGHT = 0.1
+#: the passive leg of the landing reference: held bent (hip, knee; rad) with the ODRI gains (Nm/rad, Nm s/rad)
+PASSIVE_POSTURE, PASSIVE_KP, PASSIVE_KD = (0.6, -1.2), 5.0, 0.1
+#: its drop heights, m (above 0.5 m the bent leg folds onto its limit and the peak stops rising)
+DROP_HEIGHTS = (0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5)
 
 
 class HopperEnv(ImpedanceEnv):
@@ -40,7 +45,11 @@ class HopperEnv(ImpedanceEnv):
     - ``impact``: ``-impact_weight * max(0, F / (m g) - impact_threshold)``, with ``F`` the
       peak robot-ground normal force over the env step (N), in body weights;
     - ``smoothness``: ``-smoothness_weight * ||tau_t - tau_{t-1}||^2`` on the mean torque
-      of consecutive env steps (Nm).
+      of consecutive env steps (Nm);
+    - optional, where their weight is > 0 (off by default), as in the authors' environment code:
+      ``target_smoothness``: ``-target_smoothness_weight * ||q_des_t - q_des_{t-1}||^2`` (rad) and
+      ``gain_smoothness``: ``-gain_smoothness_weight * ||Kp_t - Kp_{t-1}||^2`` (Nm/rad), on the
+      commands of consecutive env steps.
 
     Ground: the ground's height is drawn from ``ground_range`` (m) at reset and again every
     ``ground_change_interval`` seconds (drawn uniformly from that range) while the foot is
@@ -100,6 +109,8 @@ class HopperEnv(ImpedanceEnv):
         impact_weight: float = 1.0,
         impact_threshold: float = 10.0,
         smoothness_weight: float = 0.01,
+        target_smoothness_weight: float = 0.0,
+        gain_smoothness_weight: float = 0.0,
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
         render_mode: str | None = None,
@@ -108,9 +119,12 @@ class HopperEnv(ImpedanceEnv):
         self.ground_change_interval = ordered_pair("ground_change_interval", ground_change_interval, minimum=1e-3)
         self.randomize_ground = bool(randomize_ground)
         w = nonnegative(height_weight=height_weight, flight_weight=flight_weight, impact_weight=impact_weight,
-                        smoothness_weight=smoothness_weight, impact_threshold=impact_threshold)
+                        smoothness_weight=smoothness_weight, impact_threshold=impact_threshold,
+                        target_smoothness_weight=target_smoothness_weight,
+                        gain_smoothness_weight=gain_smoothness_weight)
         self.weights = {"height": w["height_weight"], "flight": w["flight_weight"], "impact": w["impact_weight"],
-                        "smoothness": w["smoothness_weight"]}
+                        "smoothness": w["smoothness_weight"], "target_smoothness": w["target_smoothness_weight"],
+                        "gain_smoothness": w["gain_smoothness_weight"]}
         self.impact_threshold = w["impact_threshold"]
         super().__init__(
             q_low=np.array([-1.2, -2.4]),
@@ -179,6 +193,7 @@ class HopperEnv(ImpedanceEnv):
         p.performCollisionDetection(physicsClientId=cid)  # else the contacts are the last episode's
         self._peak_force = 0.0
         self._tau_mean_prev = [0.0, 0.0]
+        self._previous_command: dict[str, np.ndarray] | None = None
 
     # --- per step -----------------------------------------------------------------------
     def foot_clearance(self) -> float:
@@ -228,12 +243,19 @@ class HopperEnv(ImpedanceEnv):
         tau_mean = [t / self.decimation for t in self._tau_sum]
         change = sum((now - before) ** 2 for now, before in zip(tau_mean, self._tau_mean_prev))
         self._tau_mean_prev = tau_mean
-        return {
+        terms = {
             "height": w["height"] * h,
             "flight_bonus": w["flight"] * max(0.0, h - STRETCHED_HEIGHT),
             "impact": -w["impact"] * max(0.0, self._peak_force / BODY_WEIGHT - self.impact_threshold),
             "smoothness": -w["smoothness"] * change,
         }
+        previous, command = self._previous_command, self._command
+        for term, key in (("target_smoothness", "q_des"), ("gain_smoothness", "kp")):
+            if w[term] > 0:
+                delta = 0.0 if previous is None else float(np.sum((command[key] - previous[key]) ** 2))
+                terms[term] = -w[term] * delta
+        self._previous_command = command
+        return terms
 
     def _step_info(self) -> dict[str, Any]:
         return {"ground_height": self.ground_height, "base_height": self._base[0] - self.ground_height,
@@ -249,7 +271,9 @@ class HopperEnv(ImpedanceEnv):
         standing height 0.345 m (the foot clearance had the leg been straight).
 
         Returns ``hops`` (count), ``jump_height_mean`` and ``jump_height_max`` (m, 0 without
-        hops) and ``peak_force_bw``, the episode's peak ground force in body weights.
+        hops), ``peak_force_bw``, the episode's peak ground force in body weights, and
+        ``landing_ratio``, the median over the hops' landings of :func:`landing_ratios` (NaN
+        without a landing): 1 or less lands no harder than a passive leg falling as far.
         """
         heights, flight = [], []
         for info in infos + [{"in_contact": True}]:
@@ -259,11 +283,13 @@ class HopperEnv(ImpedanceEnv):
                 if len(flight) * dt >= MIN_FLIGHT_TIME:
                     heights.append(max(flight) - STRETCHED_HEIGHT)
                 flight = []
+        ratios = landing_ratios(infos, dt, passive_landing_curve())
         return {
             "hops": float(len(heights)),
             "jump_height_mean": float(np.mean(heights)) if heights else 0.0,
             "jump_height_max": float(np.max(heights)) if heights else 0.0,
             "peak_force_bw": max(info["contact_force"] for info in infos) / BODY_WEIGHT,
+            "landing_ratio": float(np.median(ratios)) if ratios else float("nan"),
         }
 
     @classmethod
@@ -277,3 +303,68 @@ class HopperEnv(ImpedanceEnv):
             figures["comparison.png"] = plots.hopper_comparison(episodes, dt)
         return figures
 
+
+def landing_ratios(infos: list[dict[str, Any]], dt: float, curve: tuple[np.ndarray, np.ndarray]) -> list[float]:
+    """Each hop's landing: its peak ground force over the passive leg's for the same fall.
+
+    A landing follows a flight of at least ``MIN_FLIGHT_TIME``; its fall is the base's apex in
+    that flight minus its height at touchdown (m), its peak the largest ground force of the
+    stance that follows (body weights). ``curve`` is ``(falls, peaks)``, as
+    :func:`passive_landing_curve` gives: falls strictly increasing, peaks positive and
+    non-decreasing; falls outside it take its end values.
+    """
+    falls, peaks = (np.asarray(values, dtype=float) for values in curve)
+    if (falls.ndim != 1 or falls.shape != peaks.shape or len(falls) < 2 or not np.all(np.isfinite(falls))
+            or not np.all(np.isfinite(peaks)) or np.any(np.diff(falls) <= 0) or np.any(peaks <= 0)
+            or np.any(np.diff(peaks) < 0)):
+        raise ValueError("a landing reference curve is two equal-length sequences of at least 2 finite numbers: "
+                         f"falls strictly increasing (m) and peaks positive and non-decreasing (body weights); got "
+                         f"falls {falls.tolist()} and peaks {peaks.tolist()}")
+    ratios, flight, landing = [], [], None
+    for info in infos + [{"in_contact": False, "base_height": 0.0}]:
+        if info["in_contact"]:
+            if flight:  # touchdown
+                landing = [max(flight) - info["base_height"], 0.0] if len(flight) * dt >= MIN_FLIGHT_TIME else None
+                flight = []
+            if landing is not None:
+                landing[1] = max(landing[1], info["contact_force"] / BODY_WEIGHT)
+        else:
+            if landing is not None:  # lift-off ends the stance
+                ratios.append(landing[1] / float(np.interp(landing[0], falls, peaks)))
+                landing = None
+            flight.append(info["base_height"])
+    return ratios
+
+
+@functools.lru_cache(maxsize=1)
+def passive_landing_curve() -> tuple[np.ndarray, np.ndarray]:
+    """The reference for soft landings, from the package's own hopper: ``(falls, peaks)``.
+
+    The leg is held bent (``PASSIVE_POSTURE``) by the hardware's default gains, dropped from
+    rest with its foot ``DROP_HEIGHTS`` above the flat ground, and each drop gives the base's
+    fall to touchdown (m) and the peak ground force until 0.3 s after it (body weights), at
+    1 ms resolution. About a second to compute; cached for the process.
+    """
+    env = HopperEnv(randomize_ground=False, decimation=1, episode_duration=2.0)
+    hip, knee = PASSIVE_POSTURE
+    leg = SEGMENT_LENGTH * (np.cos(hip) + np.cos(hip + knee)) + FOOT_RADIUS
+    hold = {"q_des": np.array(PASSIVE_POSTURE), "kp": np.full(2, PASSIVE_KP), "kd": np.full(2, PASSIVE_KD),
+            "tau_ff": np.zeros(2)}
+    falls, peaks = [], []
+    for drop in DROP_HEIGHTS:
+        env.reset(seed=0)
+        for joint, value in ((env._slider, leg + drop), (env.joint_ids[0], hip), (env.joint_ids[1], knee)):
+            p.resetJointState(env.robot, joint, value, 0.0, physicsClientId=env._client)
+        touchdown, peak = None, 0.0
+        for step in range(env.max_episode_steps):
+            info = env.step(hold)[4]
+            if info["in_contact"] and touchdown is None:
+                touchdown = step
+                falls.append(leg + drop - info["base_height"])
+            if touchdown is not None:
+                peak = max(peak, info["contact_force"] / BODY_WEIGHT)
+                if step > touchdown + 300:
+                    break
+        peaks.append(peak)
+    env.close()
+    return np.array(falls), np.array(peaks)
