@@ -1,4 +1,4 @@
-"""Hop metrics on hand-made episodes."""
+"""Hop and landing metrics on hand-made episodes, the passive-landing reference, chatter and smoothness terms."""
 
 import numpy as np
 import pytest
