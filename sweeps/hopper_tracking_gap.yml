@@ -10,3 +10,5 @@ eval_episodes: 5
 arms:
   - env: sb3_vic/Hopper-VariableGain-v0
   - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0   # added after k = 1 kept every seed from hopping
+    env_kwargs: {k: 0.1}

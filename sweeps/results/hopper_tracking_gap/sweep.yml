@@ -10,3 +10,6 @@ eval_episodes: 5
 arms:
 - env: sb3_vic/Hopper-VariableGain-v0
 - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    k: 0.1
