@@ -81,7 +81,7 @@ def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
     """The model, its env id and kwargs (from the run's config.yml unless given), and its VecNormalize."""
     config = run_config_of(model_path)
     env_id = evaluation_env_id(model_path, env_id, config)
-    kwargs = {**config.get("env_kwargs", {}), **env_kwargs}
+    kwargs = {**runs.env_kwargs_of(config), **env_kwargs}
     model = algo_class(config.get("algo", "td3"), config.get("backend", "sb3")).load(model_path, device="cpu")
     normalizer = None
     stats = model_path.parent / "vecnormalize.pkl"

@@ -136,7 +136,7 @@ def load_run(run_dir: Path, model_name: str) -> tuple[dict[str, Any], Any, gym.E
         raise ConfigError(f"{run_dir} was trained with --backend {config['backend']}; export reads PyTorch models "
                           "(--backend sb3)")
     model = algo_class(config["algo"]).load(model_path, device="cpu")
-    env = gym.make(env_id, **config.get("env_kwargs", {}))
+    env = gym.make(env_id, **runs.env_kwargs_of(config))
     if model.action_space.shape != env.action_space.shape:
         env.close()
         raise ConfigError(f"{model_path} acts with {model.action_space.shape[0]} numbers, but its run's "

@@ -75,6 +75,12 @@ def read_run_config(run_dir: Path) -> dict[str, Any]:
     return config
 
 
+def env_kwargs_of(config: dict[str, Any]) -> dict[str, Any]:
+    """The env kwargs a run ran with: the id's defaults it recorded (``env_defaults``) and those it was
+    given, so that a saved run still means what it meant after a package default changes."""
+    return {**config.get("env_defaults", {}), **config.get("env_kwargs", {})}
+
+
 def run_folder_of(model_path: Path) -> Path | None:
     """The run folder that saved ``model_path``: the closest of its parents (up to three) with a ``config.yml``."""
     return next((folder for folder in list(model_path.parents)[:3] if (folder / CONFIG).is_file()), None)

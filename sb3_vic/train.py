@@ -78,7 +78,7 @@ def main(argv: list[str] | None = None) -> None:
             config, reason = load_resumable(run_dir), "recorded in the run's config.yml"
         else:
             config, reason = resolve_config(args)
-        gym.make(config["env_id"], **config["env_kwargs"]).close()  # fail early on bad env kwargs
+        gym.make(config["env_id"], **runs.env_kwargs_of(config)).close()  # fail early on bad env kwargs
         algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
     except (ConfigError, ValueError) as error:
         sys.exit(f"sb3_vic.train: error: {error}")

@@ -166,7 +166,7 @@ def new_model(config: dict[str, Any], env: VecEnv, device: str = "auto") -> Base
 
 
 def make_envs(config: dict[str, Any], seed: int, n_envs: int) -> VecEnv:
-    return make_vec_env(config["env_id"], n_envs=n_envs, seed=seed, env_kwargs=config["env_kwargs"])
+    return make_vec_env(config["env_id"], n_envs=n_envs, seed=seed, env_kwargs=runs.env_kwargs_of(config))
 
 
 class StopOnSignal(BaseCallback):
@@ -253,7 +253,7 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
     stop = StopOnSignal()
     callbacks: list[BaseCallback] = [ImpedanceLoggerCallback(), stop]
     if options.eval_freq > 0:
-        figures = ImpedanceFigureCallback(config["env_id"], config["env_kwargs"], seed=config["seed"] + 2000)
+        figures = ImpedanceFigureCallback(config["env_id"], runs.env_kwargs_of(config), seed=config["seed"] + 2000)
         evaluation = EvalCallback(eval_env, n_eval_episodes=options.eval_episodes,
                                   eval_freq=max(options.eval_freq // env.num_envs, 1), log_path=str(run_dir),
                                   best_model_save_path=str(run_dir), verbose=0, callback_after_eval=figures)

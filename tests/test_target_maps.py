@@ -107,3 +107,23 @@ def test_wrappers_take_bounds_from_the_command_space_so_a_wrapper_in_between_cou
     np.testing.assert_allclose(FixedGainPD(NarrowerTargets(hopper), kp=5.0).action(np.ones(2))["q_des"], [0.6, 1.2])
     np.testing.assert_allclose(TorqueControl(NarrowerTargets(hopper)).action(np.ones(2))["tau_ff"], [1.25, 1.25])
     hopper.close()
+
+
+def test_a_saved_run_keeps_the_defaults_it_recorded_when_a_package_default_changes(tmp_path):
+    """A run of the arm's variable gains, recorded with the full-range map as its id's default, is
+    still evaluated with that map though the id now defaults to the relative one."""
+    import yaml
+
+    from sb3_vic.evaluation import load_policy
+    from sb3_vic.training import TrainOptions, run_config, train
+
+    config = run_config("td3", "KukaCircleHeight-VariableGain-v0", seed=0,
+                        overrides={"n_timesteps": 200, "learning_starts": 100, "batch_size": 32})
+    assert config["env_defaults"]["target_map"] == "relative"
+    run = tmp_path / "run"
+    train(config, run, TrainOptions(eval_freq=-1, checkpoint_freq=-1, progress_bar=False))
+    saved = yaml.safe_load((run / "config.yml").read_text())
+    saved["env_defaults"] = {**saved["env_defaults"], "target_map": "range"}  # as recorded under an older default
+    (run / "config.yml").write_text(yaml.safe_dump(saved))
+    _, _, kwargs, _ = load_policy(run / "final_model.zip", None, {})
+    assert kwargs["target_map"] == "range"
