@@ -1,53 +1,108 @@
-"""Aggregate a sweep into the paper's figures and a table: ``python -m sb3_vic.report SWEEP_DIR``.
+"""Aggregate a sweep into the paper's figures and tables: ``python -m sb3_vic.report SWEEP_DIR``.
 
 For each arm (algo, env id, env kwargs) it reads every finished trial's ``evaluations.npz``
 and writes to ``SWEEP_DIR/report/``:
 
 - ``final_scores.png``: each trial's final evaluation score, per arm (the paper's Fig. 3a);
-- ``learning_curves.png``: mean evaluation score over training with a 95 % bootstrap CI
-  across trials (Fig. 3b);
+- ``learning_curves.png``: mean evaluation score over training with a 95 % CI across trials (Fig. 3b);
 - ``best_runs.png``: the final scores of the trials that solved the task (Fig. 3c);
-- ``report.md``: per arm, the number of trials, mean and IQM of the final scores with 95 %
-  bootstrap CIs, the fraction that solved the task (final score >= ``solved_threshold``
-  of the sweep config, or ``--solved``), and the fraction of the trials' final measurement
-  episodes (``result.json``'s ``final_metrics``, recorded by the sweep) that meet the robot's
-  ``solved_criteria`` ("–" for trials finished before the sweep recorded them).
+- ``performance_profiles.png``: the fraction of an arm's trials scoring above each score, with
+  95 % CIs (the paper's "more reliably", as Agarwal et al. 2021 define it);
+- ``report.md`` and ``stats.json``: per arm, the number of trials, the mean and IQM of the final
+  scores with 95 % CIs, the fraction that solved the task (final score >= ``solved_threshold`` of
+  the sweep config, or ``--solved``) and the fraction of final measurement episodes meeting the
+  robot's ``solved_criteria``; the median across trials of each robot metric of those episodes
+  (``result.json``'s ``final_metrics``, recorded by the sweep; "–" where no trial has a value,
+  e.g. a landing ratio when no trial landed, never NaN); and for each pair of arms the
+  probability that a trial of one scores higher than a trial of the other, with its 95 % CI.
 
-Statistics use SciPy: ``scipy.stats.bootstrap`` (percentile method, 10,000 resamples, fixed
-seed) and ``scipy.stats.trim_mean(x, 0.25)`` for the IQM.
+Statistics come from rliable (Agarwal et al., NeurIPS 2021): stratified bootstrap CIs
+(percentile method, ``RESAMPLES`` or ``PAIR_RESAMPLES`` resamples, fixed seed), its IQM, performance profiles and
+probability of improvement (the Mann-Whitney U statistic). Each arm is one "task" with its
+trials as runs, so the bootstrap resamples trials within each arm.
 """
 
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import sys
+import warnings
 from collections import defaultdict
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import yaml
-from scipy import stats
 
 from sb3_vic.plots import plt  # pyplot, imported after plots selects the offscreen backend
 
-RESAMPLES = 10_000
+RESAMPLES = 2000  # for the CIs of means, IQMs and learning curves
+#: for the probabilities of improvement and the profiles' bands, whose statistic rliable recomputes in
+#: Python per resample (about 2 ms a pair): 36 pairs of 9 arms take about 40 s here
+PAIR_RESAMPLES = 500
+#: keys of a trial's ``final_metrics`` left out of the metric table (so are the ``term/`` sums): the
+#: return is the score's, and ``solved`` has its own column
+NOT_ROBOT_METRICS = ("return", "solved")
+
+
+def _rliable():
+    """rliable's ``library``, ``metrics`` and ``plot_utils``, or ImportError naming the extra to install."""
+    try:
+        from rliable import library, metrics, plot_utils
+    except (ImportError, TypeError) as error:  # rliable 1.2's arch (< 8) fails to import under pandas 3
+        raise ImportError(f"sb3_vic.report needs rliable with pandas < 3 ({error}): "
+                          "pip install 'sb3_vic[sweep]'") from error
+    # rliable hands arch a RandomState, which arch 7 deprecates in a FutureWarning per call
+    warnings.filterwarnings("ignore", message="random_state is deprecated", category=FutureWarning)
+    return library, metrics, plot_utils
 
 
 def iqm(values: np.ndarray) -> float:
-    """Interquartile mean: the mean of the middle 50 % (``trim_mean(values, 0.25)``)."""
-    return float(stats.trim_mean(values, 0.25))
+    """Interquartile mean: the mean of the middle 50 % (rliable's ``aggregate_iqm``)."""
+    return float(_rliable()[1].aggregate_iqm(np.asarray(values, dtype=float)))
 
 
-def bootstrap_ci(values: np.ndarray, statistic, seed: int = 0) -> tuple[float, float]:
-    """95 % percentile-bootstrap interval of ``statistic(values)``; the point itself for < 2 distinct values."""
-    values = np.asarray(values, dtype=float)
-    if len(np.unique(values)) < 2:
-        point = float(statistic(values))
-        return point, point
-    result = stats.bootstrap((values,), statistic, n_resamples=RESAMPLES, method="percentile",
-                             confidence_level=0.95, random_state=np.random.default_rng(seed), vectorized=False)
-    return float(result.confidence_interval.low), float(result.confidence_interval.high)
+def interval_estimates(scores: dict[str, np.ndarray], statistic: Callable[[np.ndarray], float],
+                       seed: int = 0) -> tuple[dict[str, float], dict[str, tuple[float, float]]]:
+    """``statistic`` of each arm's ``scores`` (shape ``(trials,)``) and its 95 % stratified-bootstrap CI."""
+    library = _rliable()[0]
+    columns = {arm: np.asarray(v, dtype=float)[:, None] for arm, v in scores.items()}
+    points, cis = library.get_interval_estimates(columns,
+                                                 lambda x: np.array([statistic(x)]), reps=RESAMPLES,
+                                                 random_state=np.random.RandomState(seed))
+    return ({arm: float(points[arm][0]) for arm in scores},
+            {arm: (float(cis[arm][0, 0]), float(cis[arm][1, 0])) for arm in scores})
+
+
+def bootstrap_ci(values: np.ndarray, statistic: Callable[[np.ndarray], float], seed: int = 0) -> tuple[float, float]:
+    """95 % stratified-bootstrap interval of ``statistic(values)`` (:func:`interval_estimates`, one arm)."""
+    return interval_estimates({"_": values}, statistic, seed)[1]["_"]
+
+
+def curve_band(curves: np.ndarray, seed: int = 0) -> np.ndarray:
+    """95 % stratified-bootstrap CI of the mean curve, shape ``(2, steps)``, of ``curves`` ``(trials, steps)``:
+    each resample of the trials gives a whole mean curve."""
+    library = _rliable()[0]
+    _, cis = library.get_interval_estimates({"_": np.asarray(curves, dtype=float)[:, None, :]},
+                                            lambda x: x.mean(axis=(0, 1)), reps=RESAMPLES,
+                                            random_state=np.random.RandomState(seed))
+    return cis["_"]
+
+
+def improvement_probabilities(finals: dict[str, np.ndarray], seed: int = 0) -> list[dict]:
+    """For each pair of arms ``(x, y)``: P(a trial of x scores higher than one of y), ties counted half,
+    with its 95 % CI (rliable's ``probability_of_improvement``)."""
+    library, metrics, _ = _rliable()
+    pairs = {f"{x}\n{y}": [np.asarray(finals[x], dtype=float)[:, None], np.asarray(finals[y], dtype=float)[:, None]]
+             for x, y in itertools.combinations(finals, 2)}
+    if not pairs:
+        return []
+    points, cis = library.get_interval_estimates(pairs, metrics.probability_of_improvement, reps=PAIR_RESAMPLES,
+                                                 random_state=np.random.RandomState(seed))
+    return [{"x": key.split("\n")[0], "y": key.split("\n")[1], "probability": float(np.ravel(points[key])[0]),
+             "ci": tuple(float(c) for c in np.ravel(cis[key]))} for key in pairs]
 
 
 def load_trials(sweep_dir: Path) -> dict[str, list[dict]]:
@@ -66,26 +121,57 @@ def load_trials(sweep_dir: Path) -> dict[str, list[dict]]:
 
 
 def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
-    """One row of statistics per arm."""
+    """One row of statistics per arm: final-score mean and IQM with CIs, the solved fractions and the
+    median of each robot metric over the trials' final measurements (None where no trial has one)."""
+    finals = {arm: np.array([t["final"] for t in trials]) for arm, trials in arms.items()}
+    metrics = _rliable()[1]
+    means, mean_cis = interval_estimates(finals, metrics.aggregate_mean)
+    iqms, iqm_cis = interval_estimates(finals, metrics.aggregate_iqm)
+    names = [name for name in dict.fromkeys(k for trials in arms.values() for t in trials
+                                            for k in t.get("final_metrics", {}))
+             if name not in NOT_ROBOT_METRICS and not name.startswith("term/")]
     rows = []
     for arm, trials in arms.items():
-        finals = np.array([t["final"] for t in trials])
         measured = [t["final_metrics"]["solved"] for t in trials if "final_metrics" in t]
-        rows.append({"arm": arm, "n": len(finals), "mean": float(finals.mean()),
-                     "mean_ci": bootstrap_ci(finals, np.mean), "iqm": iqm(finals), "iqm_ci": bootstrap_ci(finals, iqm),
-                     "solved": float(np.mean(finals >= solved)),
-                     "criteria_solved": float(np.mean(measured)) if len(measured) == len(trials) else None})
+        medians = {}
+        for name in names:
+            values = [t["final_metrics"].get(name, np.nan) for t in trials if "final_metrics" in t]
+            finite = [v for v in values if v is not None and np.isfinite(v)]
+            medians[name] = float(np.median(finite)) if finite else None
+        rows.append({"arm": arm, "n": len(trials), "mean": means[arm], "mean_ci": mean_cis[arm], "iqm": iqms[arm],
+                     "iqm_ci": iqm_cis[arm], "solved": float(np.mean(finals[arm] >= solved)),
+                     "criteria_solved": float(np.mean(measured)) if len(measured) == len(trials) else None,
+                     "metrics": medians})
     return rows
 
 
-def markdown(rows: list[dict], solved: float) -> str:
+def markdown(rows: list[dict], solved: float, improvements: list[dict]) -> str:
+    """The report's tables: scores, robot metrics (if any trial recorded them) and improvement probabilities."""
     lines = [f"| arm | trials | mean final score [95% CI] | IQM [95% CI] | solved (score >= {solved:g}) "
              "| final episodes meeting the robot's solved criteria |", "|---|---|---|---|---|---|"]
     for r in rows:
         criteria = "–" if r["criteria_solved"] is None else f"{r['criteria_solved']:.0%}"
         lines.append(f"| {r['arm']} | {r['n']} | {r['mean']:.1f} [{r['mean_ci'][0]:.1f}, {r['mean_ci'][1]:.1f}] | "
                      f"{r['iqm']:.1f} [{r['iqm_ci'][0]:.1f}, {r['iqm_ci'][1]:.1f}] | {r['solved']:.0%} | {criteria} |")
-    return "\n".join(lines)
+    tables = ["\n".join(lines)]
+    names = list(rows[0]["metrics"]) if rows else []
+    if names:
+        metric_lines = ["Median across trials of each metric of their final measurement episodes "
+                        "(–: no trial of the arm has a value: e.g. no landing to take a landing ratio of, or trials "
+                        "finished before the sweep recorded the metric):", "",
+                        "| arm | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
+        for r in rows:
+            cells = ["–" if r["metrics"][n] is None else f"{r['metrics'][n]:.3g}" for n in names]
+            metric_lines.append(f"| {r['arm']} | " + " | ".join(cells) + " |")
+        tables.append("\n".join(metric_lines))
+    if improvements:
+        pair_lines = ["Probability that a trial of arm X ends with a higher final score than a trial of arm Y "
+                      "(ties count half; 0.5: no difference), 95 % CI:", "",
+                      "| arm X | arm Y | P(X > Y) [95% CI] |", "|---|---|---|"]
+        pair_lines += [f"| {p['x']} | {p['y']} | {p['probability']:.2f} [{p['ci'][0]:.2f}, {p['ci'][1]:.2f}] |"
+                       for p in improvements]
+        tables.append("\n".join(pair_lines))
+    return "\n\n".join(tables)
 
 
 def short_labels(names: list[str]) -> list[str]:
@@ -123,9 +209,9 @@ def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
         length = min(len(t["curve"]) for t in arms[arm])
         curves = np.array([t["curve"][:length] for t in arms[arm]])
         steps = arms[arm][0]["timesteps"][:length]
-        bands = np.array([bootstrap_ci(curves[:, k], np.mean) for k in range(length)])
+        bands = curve_band(curves)
         ax.plot(steps, curves.mean(axis=0), label=label.replace("\n", " "))
-        ax.fill_between(steps, bands[:, 0], bands[:, 1], alpha=0.2)
+        ax.fill_between(steps, bands[0], bands[1], alpha=0.2)
     ax.set_xlabel("env steps")
     ax.set_ylabel("evaluation score")
     ax.set_title("learning curves: mean and 95% bootstrap CI across trials")
@@ -144,7 +230,29 @@ def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
     fig.tight_layout()
     fig.savefig(out / "best_runs.png", dpi=100)
     plt.close(fig)
-    return ["final_scores.png", "learning_curves.png", "best_runs.png"]
+    performance_profiles(arms, ticks, out / "performance_profiles.png")
+    return ["final_scores.png", "learning_curves.png", "best_runs.png", "performance_profiles.png"]
+
+
+def performance_profiles(arms: dict[str, list[dict]], labels: list[str], path: Path) -> None:
+    """rliable's score distributions: the fraction of each arm's trials scoring above tau, with 95 % CIs."""
+    library, _, plot_utils = _rliable()
+    finals = {label.replace("\n", " "): np.array([t["final"] for t in trials])[:, None]
+              for label, trials in zip(labels, arms.values())}
+    every = np.concatenate(list(finals.values()))
+    taus = np.linspace(every.min(), every.max(), 51) if every.max() > every.min() else every[0]
+    profiles, cis = library.create_performance_profile(finals, taus, reps=PAIR_RESAMPLES)
+    fig, ax = plt.subplots(figsize=(7.0, 4.0))
+    plot_utils.plot_performance_profiles(profiles, taus, performance_profile_cis=cis, ax=ax,
+                                         colors=dict(zip(finals, plt.rcParams["axes.prop_cycle"].by_key()["color"]
+                                                         * len(finals))),
+                                         xlabel=r"final evaluation score $\tau$",
+                                         ylabel=r"fraction of trials scoring $> \tau$")
+    ax.legend(fontsize=7)
+    ax.set_title("performance profiles (95% CIs)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
 
 
 def report(sweep_dir: Path, solved: float | None = None) -> Path:
@@ -165,10 +273,14 @@ def report(sweep_dir: Path, solved: float | None = None) -> Path:
     out = sweep_dir / "report"
     out.mkdir(exist_ok=True)
     rows = arm_rows(arms, solved)
+    finals = {arm: np.array([t["final"] for t in trials]) for arm, trials in arms.items()}
+    improvements = improvement_probabilities(finals)
     images = figures(arms, solved, out)
-    text = "\n\n".join([f"# Sweep report: {sweep_dir}", markdown(rows, solved), *(f"![{i}]({i})" for i in images)])
+    text = "\n\n".join([f"# Sweep report: {sweep_dir}", markdown(rows, solved, improvements),
+                         *(f"![{i}]({i})" for i in images)])
     (out / "report.md").write_text(text + "\n")
-    (out / "stats.json").write_text(json.dumps(rows, indent=2) + "\n")
+    (out / "stats.json").write_text(json.dumps({"arms": rows, "improvement_probabilities": improvements},
+                                               indent=2) + "\n")
     return out
 
 
@@ -179,7 +291,7 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     try:
         out = report(args.sweep_dir, args.solved)
-    except (ValueError, OSError) as error:
+    except (ValueError, OSError, ImportError) as error:
         sys.exit(f"sb3_vic.report: error: {error}")
     print((out / "report.md").read_text().split("\n\n")[1])
     print(f"wrote {out}")

@@ -110,14 +110,15 @@ def main(argv: list[str] | None = None) -> None:
     except (ConfigError, ValueError, TypeError, gym.error.Error) as error:
         sys.exit(f"sb3_vic.scripted: error: {error}")
     print("After the first second (the approach):")
-    print("| episode seed | return | circle error (m) | mean abs force error (N) | in contact | other link on table "
-          "| solved |")
-    print("|---|---|---|---|---|---|---|")
+    print("| episode seed | return | circle error (m) | circle progress | mean abs force error (N) | in contact "
+          "| other link on table | solved |")
+    print("|---|---|---|---|---|---|---|---|")
     for episode in range(args.episodes):
         seed = args.seed + episode
         episode_return, infos = run_episode(args.env, seed, env_kwargs, args.hover)
         m = KukaCircleEnv.episode_metrics(infos, env.unwrapped.dt)
-        print(f"| {seed} | {episode_return:.1f} | {m['circle_error']:.4f} | {m['force_error']:.2f} | "
+        print(f"| {seed} | {episode_return:.1f} | {m['circle_error']:.4f} | {m['circle_progress']:.2f} | "
+              f"{m['force_error']:.2f} | "
               f"{m['in_contact']:.2f} | {m['link_contact']:.2f} | {KukaCircleEnv.solved(m)} |")
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import inspect
 import signal
 import threading
+from collections.abc import Callable
 from contextlib import closing
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,6 +54,8 @@ class TrainOptions:
         checkpoint_freq: save a checkpoint every N env steps (-1: only on a signal).
         progress_bar: show SB3's progress bar.
         device: torch device of the learner ("auto", "cpu", "cuda", ...).
+        on_evaluation: called after each evaluation with the env steps so far and the mean
+            evaluation return (:mod:`sb3_vic.tune` reports it to Ray Tune's scheduler).
     """
 
     eval_freq: int = 10000
@@ -60,6 +63,7 @@ class TrainOptions:
     checkpoint_freq: int = 10000
     progress_bar: bool = True
     device: str = "auto"
+    on_evaluation: Callable[[int, float], None] | None = None
 
 
 def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = None,
@@ -183,6 +187,18 @@ class StopOnSignal(BaseCallback):
         return self.signal is None
 
 
+class ReportEvaluation(BaseCallback):
+    """After each evaluation of an ``EvalCallback``: ``report(env steps, mean evaluation return)``."""
+
+    def __init__(self, report: Callable[[int, float], None]) -> None:
+        super().__init__()
+        self.report = report
+
+    def _on_step(self) -> bool:
+        self.report(self.num_timesteps, float(self.parent.last_mean_reward))
+        return True
+
+
 class PeriodicCheckpoint(BaseCallback):
     """Saves a checkpoint (:func:`save_checkpoint`) each time training passes a multiple of ``every`` env steps."""
 
@@ -253,10 +269,16 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
     stop = StopOnSignal()
     callbacks: list[BaseCallback] = [ImpedanceLoggerCallback(), stop]
     if options.eval_freq > 0:
-        figures = ImpedanceFigureCallback(config["env_id"], runs.env_kwargs_of(config), seed=config["seed"] + 2000)
+        after_evaluation: list[BaseCallback] = [
+            ImpedanceFigureCallback(config["env_id"], runs.env_kwargs_of(config), seed=config["seed"] + 2000)]
+        if options.on_evaluation is not None:
+            after_evaluation.append(ReportEvaluation(options.on_evaluation))
         evaluation = EvalCallback(eval_env, n_eval_episodes=options.eval_episodes,
                                   eval_freq=max(options.eval_freq // env.num_envs, 1), log_path=str(run_dir),
-                                  best_model_save_path=str(run_dir), verbose=0, callback_after_eval=figures)
+                                  best_model_save_path=str(run_dir), verbose=0,
+                                  callback_after_eval=CallbackList(after_evaluation))
+        for callback in after_evaluation:  # a CallbackList's members do not learn their EvalCallback otherwise
+            callback.parent = evaluation
         if checkpoint is not None and (run_dir / "evaluations.npz").exists():
             _restore_evaluations(evaluation, run_dir / "evaluations.npz", model.num_timesteps)
         callbacks.append(evaluation)

@@ -136,6 +136,42 @@ def test_reward_zero_points():
     assert env._reward_terms()["distance"] == pytest.approx(-10.0 * 0.05, rel=0.05)
 
 
+def test_kernel_reward_is_bounded_and_peaks_at_each_ideal():
+    env = KukaCircleEnv(reward="kernel")
+    env.reset(seed=0)
+    cx, cy, radius = env.circle
+    configuration_at(env, np.array([cx, cy + radius, env.table_height]))
+    env._read_state()
+    terms = env._reward_terms()
+    assert terms["distance"] == pytest.approx(1.0, abs=0.01)  # on the circle
+    assert terms["velocity"] == pytest.approx(np.exp(-2.0), rel=1e-3)  # at rest: the whole desired speed missing
+    assert terms["contact"] == 0.0 and terms["force"] == 0.0  # no contact, no force reward
+    for force, expected in ((5.0, 0.5), (2.5, 0.5 * np.exp(-1.0)), (10.0, 0.5 * np.exp(-0.2))):
+        env._force = force  # half the target costs more than twice it: 2 below, 0.2 above
+        assert env._reward_terms()["force"] == pytest.approx(expected) and env._reward_terms()["contact"] == 0.5
+    configuration_at(env, np.array([cx, cy + radius, env.table_height + 0.02]))
+    env._read_state()
+    assert env._reward_terms()["distance"] == pytest.approx(np.exp(-1.0), rel=0.05)  # 2 cm: the kernel's scale
+    with pytest.raises(ValueError, match="reward must be one of 'linear', 'kernel', got 'exp'"):
+        KukaCircleEnv(reward="exp")
+    with pytest.raises(ValueError, match="needs a nonzero angular_velocity"):
+        KukaCircleEnv(reward="kernel", angular_velocity=0.0)
+    with pytest.raises(ValueError, match="distance_weight must be a finite number >= 0"):
+        KukaCircleEnv(reward="kernel", distance_weight=-1.0)
+
+
+def test_circle_progress_counts_the_commanded_turns_and_is_part_of_solved():
+    scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
+    metrics = KukaCircleEnv.episode_metrics(infos, 0.02)
+    assert 0.25 <= metrics["circle_progress"] <= 1.0 and KukaCircleEnv.solved(metrics)
+    still = [{**info, "circle_angle": 0.3} for info in infos]  # the tool pressed on one point of the circle
+    assert KukaCircleEnv.episode_metrics(still, 0.02)["circle_progress"] == 0.0
+    assert not KukaCircleEnv.solved(KukaCircleEnv.episode_metrics(still, 0.02))
+    quarter = [{"circle_angle": np.angle(np.exp(1j * (3.0 - np.pi / 2 * 0.02 * k))), "angular_velocity": np.pi / 2}
+               for k in range(101)]  # clockwise at the commanded speed, across the +-pi seam
+    assert KukaCircleEnv.circle_progress(quarter, 0.02) == pytest.approx(-1.0)
+
+
 def test_reward_signs_and_scripted_beats_random_and_hovering():
     scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
     hovering, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, hover_height=0.05)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import yaml
 
-from sb3_vic.report import bootstrap_ci, iqm, report
+from sb3_vic.report import bootstrap_ci, curve_band, iqm, report
 from sb3_vic.sweep import check_unchanged, expand, load_sweep, run_sweep, trial_config
 
 pytest.importorskip("ray")
@@ -134,7 +134,8 @@ def fixture_sweep(tmp_path, finals_by_arm):
 def test_report_numbers_match_a_hand_computation(tmp_path):
     root = fixture_sweep(tmp_path, {"A": [1.0, 2.0, 3.0, 10.0], "B": [5.0, 5.0, 5.0]})
     out = report(root)
-    rows = {r["arm"]: r for r in json.loads((out / "stats.json").read_text())}
+    stats = json.loads((out / "stats.json").read_text())
+    rows = {r["arm"]: r for r in stats["arms"]}
     assert rows["A"]["mean"] == pytest.approx(4.0)  # (1 + 2 + 3 + 10) / 4
     assert rows["A"]["iqm"] == pytest.approx(2.5)  # mean of the middle two: (2 + 3) / 2
     assert rows["A"]["solved"] == pytest.approx(0.5)  # 3 and 10 reach the threshold 3
@@ -144,8 +145,28 @@ def test_report_numbers_match_a_hand_computation(tmp_path):
     text = (out / "report.md").read_text()
     assert "| A | 4 | 4.0 [" in text and "| 50% |" in text
     assert "| B | 3 | 5.0 [5.0, 5.0] | 5.0 [5.0, 5.0] | 100% |" in text
-    for name in ("final_scores.png", "learning_curves.png", "best_runs.png"):
+    for name in ("final_scores.png", "learning_curves.png", "best_runs.png", "performance_profiles.png"):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
+    (pair,) = stats["improvement_probabilities"]  # P(A > B): 10 beats each 5, 1-3 lose to each: 3 of 12 pairs
+    assert pair["x"] == "A" and pair["y"] == "B" and pair["probability"] == pytest.approx(0.25)
+    assert 0.0 <= pair["ci"][0] <= 0.25 <= pair["ci"][1] <= 1.0
+    assert "| A | B | 0.25 [" in text
+
+
+def test_report_takes_the_median_of_each_robot_metric_and_never_prints_nan(tmp_path):
+    """A trial without landings has a NaN landing ratio: an arm of them reads "–", and the others' median skips it."""
+    root = fixture_sweep(tmp_path, {"hops": [1.0, 2.0, 3.0], "stands": [0.0, 0.0]})
+    for trial, ratio in (("hops__seed=0", 0.8), ("hops__seed=1", float("nan")), ("hops__seed=2", 1.4),
+                         ("stands__seed=0", float("nan")), ("stands__seed=1", float("nan"))):
+        record = json.loads((root / "trials" / trial / "result.json").read_text())
+        record["final_metrics"] = {"return": 1.0, "term/height": 1.0, "landing_ratio": ratio, "solved": 0.0}
+        (root / "trials" / trial / "result.json").write_text(json.dumps(record))
+    out = report(root)
+    rows = {r["arm"]: r for r in json.loads((out / "stats.json").read_text())["arms"]}
+    assert rows["hops"]["metrics"] == {"landing_ratio": pytest.approx(1.1)} and rows["stands"]["metrics"] == {
+        "landing_ratio": None}
+    text = (out / "report.md").read_text()
+    assert "| hops | 1.1 |" in text and "| stands | – |" in text and "nan" not in text.lower()
 
 
 def test_report_refuses_trials_of_one_arm_evaluated_at_different_steps(tmp_path):
@@ -161,3 +182,5 @@ def test_statistics_helpers():
     assert iqm(np.array([1.0, 2.0, 3.0, 100.0, 4.0, 5.0, 6.0, 7.0])) == pytest.approx(4.5)  # mean of 3, 4, 5, 6
     low, high = bootstrap_ci(np.arange(20.0), np.mean)
     assert low < 9.5 < high and high - low < 8
+    band = curve_band(np.array([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]]))
+    assert band.shape == (2, 3) and band[0, 0] == band[1, 0] == 0.0 and band[0, 1] < 3.0 < band[1, 1]

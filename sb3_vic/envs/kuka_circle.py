@@ -38,6 +38,16 @@ CIRCLES = ((0.55, 0.0, 0.10), (0.65, 0.0, 0.10), (0.60, 0.10, 0.08),
 #: per-joint ``kd / sqrt(kp)`` for critical damping, 2 sqrt(M_jj) at HOME (kg m^2 diagonal of
 #: the mass matrix: 1.63, 2.27, 0.53, 0.52, 0.018, 0.011, 0.0006)
 KUKA_DAMPING = (2.5, 3.0, 1.5, 1.5, 0.27, 0.2, 0.05)
+#: each reward shape's default weight per term (KukaCircleEnv's docstring); the kwarg naming each term
+REWARD_WEIGHTS = {
+    "linear": {"distance": 10.0, "velocity": 1.0, "orientation": 1.0, "contact": 1.0, "force": 1.0,
+               "link_contact": 5.0},
+    "kernel": {"distance": 1.0, "velocity": 1.0, "orientation": 1.0, "contact": 1.0, "force": 1.0,
+               "link_contact": 5.0},
+}
+KWARG_OF_TERM = {"distance": "distance_weight", "velocity": "velocity_weight", "orientation": "orientation_weight",
+                 "contact": "contact_bonus", "force": "force_weight", "link_contact": "link_contact_penalty"}
+DISTANCE_SCALE = 0.02  # m, of the kernel reward's distance term
 #: default fixed stiffness per joint, Nm/rad; the variable range is 1/10 to 2x of it
 KUKA_KP = (300.0, 300.0, 150.0, 150.0, 50.0, 30.0, 10.0)
 
@@ -53,7 +63,8 @@ class KukaCircleEnv(ImpedanceEnv):
     Observation (15,): 7 joint positions (rad), 7 joint velocities (rad/s), and the normal
     force the tool measures from the table (N).
 
-    Reward terms per env step (``info["reward_terms"]``), each zero at its ideal:
+    Reward terms per env step (``info["reward_terms"]``), in one of two shapes (``reward``).
+    ``"linear"``, each zero at its ideal:
 
     - ``distance``: ``-distance_weight * d``, ``d`` the tool tip's distance to the closest
       point of the circle (m);
@@ -65,6 +76,14 @@ class KukaCircleEnv(ImpedanceEnv):
     - ``force``: ``-force_weight * min(|F - F*| / F*, 2)`` on the measured normal force ``F``
       against ``target_force`` ``F*`` (so ``-force_weight`` when out of contact);
     - ``link_contact``: ``-link_contact_penalty`` while any other link touches the table.
+
+    ``"kernel"``, bounded kernels after the authors' environment code (third-party copy), each
+    at its weight at the ideal: ``distance`` ``w exp(-d / DISTANCE_SCALE)`` (2 cm, the solved
+    criterion's); ``velocity`` ``w exp(-2 ||v - v_des|| / ||v_des||)``, so standing still costs
+    the same share of it on any circle; in contact only, ``contact`` ``w / 2`` and ``force``
+    ``w / 2 exp(-s |F - F*| / F*)`` with ``s`` 2 below the target and 0.2 above; ``orientation``
+    and ``link_contact`` as in ``"linear"``. A weight left at None takes its shape's default
+    (``REWARD_WEIGHTS``).
 
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
     (m, within 0.5-1.1, where the arm's random starts reach over the table), ``friction_range``
@@ -78,6 +97,7 @@ class KukaCircleEnv(ImpedanceEnv):
         circle: which of the six ``CIRCLES`` to draw (0-5).
         target_force: desired normal force, N.
         angular_velocity: of the tool around the circle, rad/s (counter-clockwise > 0).
+        reward: the reward's shape, ``"linear"`` or ``"kernel"`` (above).
         decimation: physics steps per env step.
         episode_duration: s.
         max_joint_velocity: the motors' no-load speed, rad/s, for a torque-speed envelope (None: none).
@@ -108,9 +128,12 @@ class KukaCircleEnv(ImpedanceEnv):
     }
     #: the table heights of KukaCircleHeight's range, one at a time
     robustness = {f"table {h:.2f} m": {"table_height_range": (h, h)} for h in (0.8, 0.85, 0.9, 0.95, 1.0)}
-    #: drawing the circle with the target force, over the episode after the approach
-    solved_criteria = {"circle_error": ("<", 0.02), "force_error": ("<", 1.5), "in_contact": (">=", 0.9),
-                       "link_contact": ("<=", 0.0)}
+    #: drawing the circle with the target force, over the episode after the approach. ``circle_progress``
+    #: asks for motion: without it a tool pressed still on one point of the circle counts as solved (2 of 5
+    #: episodes of a nominal-map policy at 60k steps did, at 0.001-0.01 m/s); the scripted controller, whose
+    #: PD lags its targets, makes 0.5-0.65 of the commanded pace (docs/ARM_TASK.md)
+    solved_criteria = {"circle_error": ("<", 0.02), "circle_progress": (">=", 0.25), "force_error": ("<", 1.5),
+                       "in_contact": (">=", 0.9), "link_contact": ("<=", 0.0)}
 
     def __init__(
         self,
@@ -122,12 +145,13 @@ class KukaCircleEnv(ImpedanceEnv):
         stiffness_range: tuple[float, float] | None = None,
         decimation: int = 10,
         episode_duration: float = 5.0,
-        distance_weight: float = 10.0,
-        velocity_weight: float = 1.0,
-        orientation_weight: float = 1.0,
-        contact_bonus: float = 1.0,
-        force_weight: float = 1.0,
-        link_contact_penalty: float = 5.0,
+        reward: str = "linear",
+        distance_weight: float | None = None,
+        velocity_weight: float | None = None,
+        orientation_weight: float | None = None,
+        contact_bonus: float | None = None,
+        force_weight: float | None = None,
+        link_contact_penalty: float | None = None,
         max_joint_velocity: float | None = None,
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
@@ -145,11 +169,17 @@ class KukaCircleEnv(ImpedanceEnv):
                        for name, (value, minimum, maximum) in ranges.items()}
         if sum(r is not None for r in self.ranges.values()) > 1:
             raise ValueError("set at most one of table_height_range, friction_range and stiffness_range")
-        w = nonnegative(distance_weight=distance_weight, velocity_weight=velocity_weight,
-                        orientation_weight=orientation_weight, contact_bonus=contact_bonus, force_weight=force_weight,
-                        link_contact_penalty=link_contact_penalty)
-        self.weights = dict(zip(("distance", "velocity", "orientation", "contact", "force", "link_contact"),
-                                w.values()))
+        if reward not in REWARD_WEIGHTS:
+            raise ValueError(f"reward must be one of {', '.join(map(repr, REWARD_WEIGHTS))}, got {reward!r}")
+        given = {"distance": distance_weight, "velocity": velocity_weight, "orientation": orientation_weight,
+                 "contact": contact_bonus, "force": force_weight, "link_contact": link_contact_penalty}
+        w = nonnegative(**{KWARG_OF_TERM[term]: REWARD_WEIGHTS[reward][term] if value is None else value
+                           for term, value in given.items()})
+        if reward == "kernel" and angular_velocity == 0:
+            raise ValueError("reward='kernel' scales the velocity error by the desired speed, so it needs a "
+                             "nonzero angular_velocity; use reward='linear' to hold the tool still")
+        self.reward = reward
+        self.weights = dict(zip(given, w.values()))
         self.circle = CIRCLES[circle]
         self.target_force = float(target_force)
         self.angular_velocity = float(angular_velocity)
@@ -252,38 +282,57 @@ class KukaCircleEnv(ImpedanceEnv):
         w = self.weights
         tip, axis, point, v_des = self._tip, self._axis, self._circle_point, self._circle_velocity
         in_contact = self._force > 0.0
-        force_error = min(abs(self._force - self.target_force) / self.target_force, 2.0)
-        return {
-            "distance": -w["distance"] * math.dist(tip, point),
-            "velocity": -w["velocity"] * math.dist(self._tip_velocity, v_des),
-            "orientation": -w["orientation"] * (1.0 + axis[2]),  # 1 - cos(angle to straight down)
-            "contact": w["contact"] * float(in_contact),
-            "force": -w["force"] * force_error,
-            "link_contact": -w["link_contact"] * float(self._other_contact),
-        }
+        distance, velocity_error = math.dist(tip, point), math.dist(self._tip_velocity, v_des)
+        relative_force_error = (self._force - self.target_force) / self.target_force
+        shared = {"orientation": -w["orientation"] * (1.0 + axis[2]),  # 1 - cos(angle to straight down)
+                  "link_contact": -w["link_contact"] * float(self._other_contact)}
+        if self.reward == "kernel":
+            sharpness = 2.0 if relative_force_error < 0 else 0.2
+            return {"distance": w["distance"] * math.exp(-distance / DISTANCE_SCALE),
+                    "velocity": w["velocity"] * math.exp(-2.0 * velocity_error / math.hypot(*v_des)),
+                    "contact": 0.5 * w["contact"] * float(in_contact),
+                    "force": 0.5 * w["force"] * math.exp(-sharpness * abs(relative_force_error)) * float(in_contact),
+                    **shared}
+        return {"distance": -w["distance"] * distance, "velocity": -w["velocity"] * velocity_error,
+                "contact": w["contact"] * float(in_contact), "force": -w["force"] * min(abs(relative_force_error), 2.0),
+                **shared}
 
     def _step_info(self) -> dict[str, Any]:
         tip, point = self._tip, self._circle_point
         return {"table_height": self.table_height, "table_friction": self.table_friction,
                 "table_stiffness": self.table_stiffness, "ee_force": self._force, "target_force": self.target_force,
                 "ee_position": np.array(tip), "circle_error": math.dist(tip, point),
+                "circle_angle": math.atan2(tip[1] - self.circle[1], tip[0] - self.circle[0]),
+                "angular_velocity": self.angular_velocity,
                 "in_contact": self._force > 0.0, "link_contact": self._other_contact}
 
     # --- what generic code asks of the robot --------------------------------------------
     @classmethod
     def episode_metrics(cls, infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
-        """Over the episode after its first ``APPROACH_TIME`` seconds: the mean circle error (m),
-        the mean |force error| in contact (N; NaN if never in contact), and the fractions of
+        """Over the episode after its first ``APPROACH_TIME`` seconds: the mean circle error (m), the
+        :meth:`circle_progress`, the mean |force error| in contact (N; NaN if never in contact), and the fractions of
         time the tool touches the table (``in_contact``) and another link does (``link_contact``)."""
         after = infos[int(round(APPROACH_TIME / dt)):] or infos
         contact = np.array([info["in_contact"] for info in after])
         force_error = np.abs(np.array([info["ee_force"] - info["target_force"] for info in after]))
         return {
             "circle_error": float(np.mean([info["circle_error"] for info in after])),
+            "circle_progress": cls.circle_progress(after, dt),
             "force_error": float(np.mean(force_error[contact])) if contact.any() else float("nan"),
             "in_contact": float(contact.mean()),
             "link_contact": float(np.mean([info["link_contact"] for info in after])),
         }
+
+    @staticmethod
+    def circle_progress(infos: list[dict[str, Any]], dt: float) -> float:
+        """The angle the tool travelled around the circle's centre in the commanded direction, over the
+        angle the commanded angular velocity covers in the same time: 1 on schedule, 0 standing still,
+        negative the wrong way round (``infos``: consecutive steps with ``circle_angle`` and
+        ``angular_velocity``, rad and rad/s)."""
+        if len(infos) < 2 or infos[0]["angular_velocity"] == 0:
+            return 0.0
+        travelled = np.diff(np.unwrap([info["circle_angle"] for info in infos])).sum()
+        return float(travelled / (infos[0]["angular_velocity"] * dt * (len(infos) - 1)))
 
     @classmethod
     def episode_figures(cls, episodes: dict[str, list[dict[str, Any]]], dt: float) -> dict[str, Any]:

@@ -1,0 +1,335 @@
+"""Per-arm hyperparameter tuning with an equal budget: ``python -m sb3_vic.tune sweeps/tune_hopper.yml``.
+
+A tune config is YAML::
+
+    out: sweeps/tuning/hopper          # the tuning folder
+    algo: td3
+    n_timesteps: 30000                 # per trial, the same for every arm
+    trials: 8                          # per arm, the same for every arm
+    eval_freq: 5000                    # the scheduler's rungs: one report per evaluation
+    eval_episodes: 3
+    grace_period: 10000                # optional: env steps before early stopping may cut a trial
+    seed: 0                            # of the search and of every trial's training
+    arms:
+      - env: sb3_vic/Hopper-Torque-v0
+      - env: sb3_vic/Hopper-VariableGain-v0
+        env_kwargs: {target_smoothness_weight: 0.1}   # optional
+    search:                            # hyperparameter: distribution
+      learning_rate: {loguniform: [1.0e-4, 3.0e-3]}
+      noise_std: {uniform: [0.05, 0.5]}
+      net_arch: {choice: [[64, 64], [256, 256]]}
+      learning_starts: {choice: [1000, 5000]}
+      train_freq: {choice: [1, 4]}
+
+Each arm is searched by Ray Tune with Optuna's TPE sampler (``OptunaSearch``) and cut early by
+ASHA (``ASHAScheduler`` on the env steps, reduction factor 3), maximising the mean evaluation
+return. Its first trial runs the id's packaged values (where they lie inside the search), so
+``tuning.md`` compares the tuned entry with the packaged one at the same seed and budget.
+Every arm gets the same ``trials`` and ``n_timesteps``: the equal effort a fair comparison of
+parametrisations needs. Each trial is an ordinary :func:`sb3_vic.training.train`
+run folder under ``<out>/<arm>/<trial>/``; Ray Tune's own records are in ``<out>/<arm>/tune/``.
+
+Written to ``<out>/``, atomically, after each arm:
+
+- ``tuned.yml``: one rl_zoo3-format entry per arm's env id, the id's packaged entry with the
+  best trial's values (``n_timesteps`` stays the packaged one), for ``sb3_vic.train --conf-file``
+  and a sweep's ``conf_file``;
+- ``tuning.md``: each arm's trials, their values, the env steps they reached and their last
+  evaluation score.
+
+Running the command again skips the arms already in ``tuned.yml`` when their search was the
+same, and refuses a changed one. Everything is checked before Ray starts: an unknown
+hyperparameter, an empty range or choice, a budget below one evaluation, two arms on one id.
+On a multi-node cluster (``--address``) the trials write into ``out``, so ``out`` must be on a
+filesystem every node mounts (Ray Tune's own requirement since Ray 2.7).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from sb3_vic.config import ConfigError, entry_for, load_config, load_yaml, packaged_config, parse_value
+from sb3_vic.runs import atomic_write_text
+from sb3_vic.sweep import check_reachable
+
+#: what a search may tune: the learner's main hyperparameters (rl_zoo3 names; ``net_arch`` is
+#: ``policy_kwargs``' network, the same for actor and critic)
+SEARCHABLE = ("learning_rate", "noise_std", "net_arch", "learning_starts", "train_freq", "gradient_steps",
+              "batch_size", "gamma", "tau")
+DISTRIBUTIONS = ("loguniform", "uniform", "choice")
+REDUCTION_FACTOR = 3
+#: the keys of a search that make an arm's tuning the same on resume
+SEARCH_KEYS = ("algo", "n_timesteps", "trials", "eval_freq", "eval_episodes", "grace_period", "seed", "search")
+
+
+def load_tune_config(path: Path) -> dict[str, Any]:
+    """The tune config, checked; ConfigError says what is missing or wrong and what is allowed."""
+    config = load_yaml(path)
+    if not isinstance(config, dict):
+        raise ConfigError(f"{path} must be a mapping")
+    for key in ("out", "n_timesteps", "trials", "arms", "search"):
+        if key not in config:
+            raise ConfigError(f"{path} lacks {key!r}")
+    config.setdefault("algo", "td3")
+    config.setdefault("eval_freq", 5000)
+    config.setdefault("eval_episodes", 3)
+    config.setdefault("seed", 0)
+    for key, minimum in (("n_timesteps", 1), ("trials", 1), ("eval_freq", 1), ("eval_episodes", 1)):
+        if not _is_int(config[key]) or config[key] < minimum:
+            raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {config[key]!r}")
+    if config["n_timesteps"] < config["eval_freq"]:
+        raise ConfigError(f"{path}: n_timesteps {config['n_timesteps']} is below one evaluation (eval_freq "
+                          f"{config['eval_freq']}): no trial would report a score")
+    config.setdefault("grace_period", min(2 * config["eval_freq"], config["n_timesteps"]))
+    if not _is_int(config["grace_period"]) or not config["eval_freq"] <= config["grace_period"] <= config[
+            "n_timesteps"]:
+        raise ConfigError(f"{path}: grace_period must be an integer from eval_freq ({config['eval_freq']}) to "
+                          f"n_timesteps ({config['n_timesteps']}), got {config['grace_period']!r}")
+    _check_search(path, config["search"])
+    if not isinstance(config["arms"], list) or not config["arms"] or not all(
+            isinstance(arm, dict) and "env" in arm for arm in config["arms"]):
+        raise ConfigError(f"{path}: arms must be a non-empty list of mappings, each with an env")
+    from sb3_vic.registration import resolve_env_id
+
+    seen: dict[str, dict] = {}
+    for arm in config["arms"]:
+        arm["env"] = resolve_env_id(arm["env"])
+        if arm["env"] in seen:
+            raise ConfigError(f"{path}: two arms on {arm['env']}: tuned.yml holds one entry per env id, so "
+                              "tune arms of one id with other env_kwargs in another config")
+        seen[arm["env"]] = arm
+        entry_for(load_config(packaged_config(config["algo"])), arm["env"], packaged_config(config["algo"]))
+    return config
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _check_search(path: Path, search: Any) -> None:
+    if not isinstance(search, dict) or not search:
+        raise ConfigError(f"{path}: search must map hyperparameters to distributions, e.g. "
+                          "learning_rate: {loguniform: [1.0e-4, 3.0e-3]}")
+    for name, spec in search.items():
+        if name not in SEARCHABLE:
+            raise ConfigError(f"{path}: search: unknown hyperparameter {name!r}; tunable are {', '.join(SEARCHABLE)}")
+        if not isinstance(spec, dict) or len(spec) != 1 or next(iter(spec)) not in DISTRIBUTIONS:
+            raise ConfigError(f"{path}: search: {name} must be one of {{loguniform: [low, high]}}, "
+                              f"{{uniform: [low, high]}} or {{choice: [values]}}, got {spec!r}")
+        kind, values = next(iter(spec.items()))
+        if kind == "choice":
+            if not isinstance(values, list) or not values:
+                raise ConfigError(f"{path}: search: {name}: choice must be a non-empty list, got {values!r}")
+            continue
+        if (not isinstance(values, list) or len(values) != 2
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+                           for v in values)):
+            raise ConfigError(f"{path}: search: {name}: {kind} takes [low, high], two finite numbers, got {values!r}")
+        low, high = values
+        if not low < high:
+            raise ConfigError(f"{path}: search: {name}: the range [{low}, {high}] is empty; low must be below high")
+        if kind == "loguniform" and low <= 0:
+            raise ConfigError(f"{path}: search: {name}: loguniform needs low > 0, got {low}")
+
+
+def param_space(search: dict[str, Any]) -> dict[str, Any]:
+    """Ray Tune's search space for a checked ``search`` (``net_arch`` choices as strings: Optuna's
+    categorical distribution takes only scalars)."""
+    from ray import tune
+
+    space = {}
+    for name, spec in search.items():
+        kind, values = next(iter(spec.items()))
+        if kind == "choice":
+            space[name] = tune.choice([str(v) if isinstance(v, list) else v for v in values])
+        else:
+            space[name] = getattr(tune, kind)(float(values[0]), float(values[1]))
+    return space
+
+
+def packaged_point(entry: dict[str, Any], search: dict[str, Any]) -> dict[str, Any] | None:
+    """The packaged entry's values of the searched hyperparameters, as a point of ``param_space``, or
+    None if one lies outside the search (then the search cannot start from it)."""
+    point = {}
+    for name, spec in search.items():
+        kind, values = next(iter(spec.items()))
+        if name == "net_arch":
+            policy_kwargs = entry.get("policy_kwargs") or {}
+            value = (parse_value(policy_kwargs) if isinstance(policy_kwargs, str) else policy_kwargs).get("net_arch")
+        else:
+            value = entry.get(name)
+        if kind == "choice":
+            if value not in values:
+                return None
+            point[name] = str(value) if isinstance(value, list) else value
+        elif value is None or not values[0] <= value <= values[1]:
+            return None
+        else:
+            point[name] = float(value)
+    return point
+
+
+def overrides_of(params: dict[str, Any]) -> dict[str, Any]:
+    """A trial's sampled values as zoo-entry overrides: ``net_arch`` becomes ``policy_kwargs``, and
+    values of integer hyperparameters become ints."""
+    overrides = {}
+    for name, value in params.items():
+        if name == "net_arch":
+            overrides["policy_kwargs"] = f"dict(net_arch={value})"
+        elif name in ("learning_starts", "train_freq", "gradient_steps", "batch_size"):
+            overrides[name] = int(value)
+        else:
+            overrides[name] = value
+    return overrides
+
+
+def trainable(params: dict[str, Any], *, arm: dict[str, Any], tuning: dict[str, Any], folder: str) -> None:
+    """One trial: a :func:`~sb3_vic.training.train` run that reports each evaluation to Ray Tune."""
+    import torch
+    from ray import tune
+
+    from sb3_vic.training import TrainOptions, run_config, train
+
+    torch.set_num_threads(1)
+    overrides = {**overrides_of(params), "n_timesteps": tuning["n_timesteps"]}
+    config = run_config(tuning["algo"], arm["env"], tuning["seed"], None, overrides, arm.get("env_kwargs"))
+    run_dir = Path(folder) / tune.get_context().get_trial_id()
+    run_dir.mkdir(parents=True)
+
+    def report(steps: int, score: float) -> None:
+        tune.report({"env_steps": steps, "score": score})
+
+    train(config, run_dir, TrainOptions(tuning["eval_freq"], tuning["eval_episodes"], checkpoint_freq=-1,
+                                        progress_bar=False, device="cpu", on_evaluation=report))
+
+
+def arm_name(arm: dict[str, Any]) -> str:
+    """The arm's folder name: its id without the namespace, and its env kwargs."""
+    kwargs = "".join(f"__{k}={v}" for k, v in sorted((arm.get("env_kwargs") or {}).items()))
+    return arm["env"].split("/")[-1] + kwargs.replace(" ", "")
+
+
+def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[dict[str, Any]]:
+    """Search one arm; its trials (``params``, ``env_steps`` reached, last ``score``), best first."""
+    from ray import tune
+    from ray.tune.schedulers import ASHAScheduler
+    from ray.tune.search.optuna import OptunaSearch
+
+    folder = Path(tuning["out"]).resolve() / arm_name(arm)
+    path = packaged_config(tuning["algo"])
+    start = packaged_point(entry_for(load_config(path), arm["env"], path), tuning["search"])
+    searcher = OptunaSearch(metric="score", mode="max", seed=tuning["seed"],
+                            points_to_evaluate=[start] if start is not None else None)
+    scheduler = ASHAScheduler(time_attr="env_steps", metric="score", mode="max", max_t=tuning["n_timesteps"],
+                              grace_period=tuning["grace_period"], reduction_factor=REDUCTION_FACTOR)
+    function = tune.with_parameters(trainable, arm=arm, tuning=tuning, folder=str(folder))
+    tuner = tune.Tuner(tune.with_resources(function, {"cpu": 1}), param_space=param_space(tuning["search"]),
+                       tune_config=tune.TuneConfig(search_alg=searcher, scheduler=scheduler,
+                                                   num_samples=tuning["trials"], max_concurrent_trials=workers),
+                       run_config=tune.RunConfig(storage_path=str(folder), name="tune", verbose=0))
+    results = tuner.fit()
+    trials = []
+    for result in results:
+        if result.error is not None or not result.metrics:
+            trials.append({"trial": Path(result.path).name, "params": result.config, "env_steps": 0,
+                           "score": float("nan"), "error": str(result.error)[:500]})
+            continue
+        trials.append({"trial": result.metrics["trial_id"], "params": result.config,
+                       "env_steps": int(result.metrics["env_steps"]), "score": float(result.metrics["score"]),
+                       "packaged": result.config == start})
+    # best: the highest last score among the trials that ran the whole budget (ASHA's survivors)
+    trials.sort(key=lambda t: (t["env_steps"] >= tuning["n_timesteps"], -math.inf if math.isnan(t["score"])
+                               else t["score"]), reverse=True)
+    return trials
+
+
+def tuned_entry(arm: dict[str, Any], tuning: dict[str, Any], best: dict[str, Any]) -> dict[str, Any]:
+    """The arm's id's packaged zoo entry with the best trial's values."""
+    path = packaged_config(tuning["algo"])
+    return {**entry_for(load_config(path), arm["env"], path), **overrides_of(best["params"])}
+
+
+def markdown(results: dict[str, list[dict[str, Any]]], tuning: dict[str, Any]) -> str:
+    names = list(tuning["search"])
+    lines = [f"# Tuning: {tuning['algo']}, {tuning['trials']} trials per arm, {tuning['n_timesteps']} env steps "
+             f"each at most (ASHA, grace period {tuning['grace_period']}, reduction factor {REDUCTION_FACTOR})", ""]
+    for arm, trials in results.items():
+        lines += [f"## {arm}", "", "| trial | " + " | ".join(names) + " | env steps | last score |",
+                  "|---|" + "---|" * (len(names) + 2)]
+        for t in trials:
+            values = " | ".join(_short(t["params"].get(n)) for n in names)
+            score = "failed" if math.isnan(t["score"]) else f"{t['score']:.1f}"
+            name = f"{t['trial']} (packaged)" if t.get("packaged") else t["trial"]
+            lines.append(f"| {name} | {values} | {t['env_steps']} | {score} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def _short(value: Any) -> str:
+    return f"{value:.3g}" if isinstance(value, float) else str(value)
+
+
+def run_tuning(tuning: dict[str, Any], address: str | None = None, workers: int = 2) -> Path:
+    """Tune every arm not yet in ``tuned.yml``; returns the path of ``tuned.yml``."""
+    import ray
+
+    out = Path(tuning["out"])
+    out.mkdir(parents=True, exist_ok=True)
+    tuned_path, record_path = out / "tuned.yml", out / "tuning.yml"
+    tuned = yaml.safe_load(tuned_path.read_text()) if tuned_path.exists() else {}
+    recorded = yaml.safe_load(record_path.read_text()) if record_path.exists() else {}
+    search = {key: tuning[key] for key in SEARCH_KEYS}
+    if tuned and recorded.get("search") != search:
+        raise ConfigError(f"{out} holds a tuning with another search ({recorded.get('search')!r}); give this one "
+                          "another out folder, or restore the search it ran with")
+    pending = [arm for arm in tuning["arms"] if arm["env"] not in tuned]
+    results: dict[str, list[dict[str, Any]]] = recorded.get("results", {})
+    if not pending:
+        return tuned_path
+    if address:
+        check_reachable(address)
+        ray.init(address=address, log_to_driver=False)
+    else:
+        ray.init(address="local", num_cpus=workers, include_dashboard=False, log_to_driver=False)
+    try:
+        for arm in pending:
+            trials = tune_arm(arm, tuning, workers)
+            results[arm_name(arm)] = trials
+            best = next((t for t in trials if not math.isnan(t["score"])), None)
+            if best is None:
+                raise ConfigError(f"every trial of {arm_name(arm)} failed: see {out / arm_name(arm) / 'tune'}")
+            tuned[arm["env"]] = tuned_entry(arm, tuning, best)
+            atomic_write_text(record_path, yaml.safe_dump({"search": search, "results": results}, sort_keys=False))
+            atomic_write_text(out / "tuning.md", markdown(results, tuning) + "\n")
+            atomic_write_text(tuned_path, "# written by python -m sb3_vic.tune; the evidence is tuning.md\n"
+                              + yaml.safe_dump(tuned, sort_keys=False))
+    finally:
+        ray.shutdown()
+    return tuned_path
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m sb3_vic.tune", description=__doc__.split("\n")[0])
+    parser.add_argument("config", type=Path, help="the tune config's YAML")
+    parser.add_argument("--address", help="join this Ray cluster (default: start a local one)")
+    parser.add_argument("--workers", type=int, default=2, help="trials at once (default 2)")
+    args = parser.parse_args(argv)
+    try:
+        if args.workers < 1:
+            raise ConfigError(f"--workers must be >= 1, got {args.workers}")
+        path = run_tuning(load_tune_config(args.config), args.address, args.workers)
+    except ConfigError as error:
+        sys.exit(f"sb3_vic.tune: error: {error}")
+    except KeyboardInterrupt:
+        sys.exit(130)
+    print(f"wrote {path}; the evidence is {path.parent / 'tuning.md'}")
+
+
+if __name__ == "__main__":
+    main()
