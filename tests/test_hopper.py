@@ -5,7 +5,7 @@ import pytest
 from conftest import rollout
 
 from sb3_vic.envs import HopperEnv
-from sb3_vic.envs.hopper import STRETCHED_HEIGHT
+from sb3_vic.envs.hopper import BODY_WEIGHT, STRETCHED_HEIGHT, height_kernel
 from sb3_vic.wrappers import FixedGainPD
 
 
@@ -82,6 +82,40 @@ def test_standing_still_gets_no_impact_penalty_and_no_flight_bonus():
     assert last["reward_terms"]["flight_bonus"] == 0.0
     assert last["reward_terms"]["impact"] == 0.0
     assert last["contact_force"] == pytest.approx(0.667 * 9.81, rel=0.05)  # it carries its weight
+
+
+def test_new_max_height_reward_pays_only_new_maxima_and_sums_to_the_kernel_of_the_highest():
+    env = FixedGainPD(HopperEnv(height_reward="new_max"), kp=5.0)
+    _, _, infos = rollout(env, random_actions(125, seed=3))
+    paid = [info["reward_terms"]["height"] for info in infos]
+    heights = [info["base_height"] for info in infos]
+    assert paid[0] == 0.0 and all(v >= 0 for v in paid) and all(i["reward_terms"]["flight_bonus"] == 0 for i in infos)
+    assert sum(paid) == pytest.approx(max(height_kernel(h) for h in heights) - height_kernel(heights[0]))
+    for k in range(1, len(heights)):  # a step pays only if it beats every earlier step
+        if paid[k] > 0:
+            assert height_kernel(heights[k]) > max(height_kernel(h) for h in heights[:k])
+    assert height_kernel(0.0) == 0.0 and height_kernel(STRETCHED_HEIGHT - 1e-9) == pytest.approx(0.2)
+    assert height_kernel(STRETCHED_HEIGHT) == pytest.approx(0.75) and height_kernel(5.0) == pytest.approx(4.0)
+    # steep just above the stretched height, then flat
+    assert height_kernel(STRETCHED_HEIGHT + 0.05) - 0.75 > 4.0 - height_kernel(STRETCHED_HEIGHT + 0.45)
+
+
+def test_impact_above_limit_charges_the_whole_force_once_past_the_threshold():
+    env = HopperEnv(impact_shape="above_limit", impact_threshold=10.0)
+    env.reset(seed=0)
+    env._read_state()
+    for force_bw, expected in ((9.0, 0.0), (12.0, -12.0)):
+        env._peak_force = force_bw * BODY_WEIGHT
+        assert env._reward_terms()["impact"] == pytest.approx(expected)
+    excess = HopperEnv(impact_threshold=10.0)
+    excess.reset(seed=0)
+    excess._read_state()
+    excess._peak_force = 12.0 * BODY_WEIGHT
+    assert excess._reward_terms()["impact"] == pytest.approx(-2.0)
+    with pytest.raises(ValueError, match="impact_shape must be one of 'excess', 'above_limit', got 'kF'"):
+        HopperEnv(impact_shape="kF")
+    with pytest.raises(ValueError, match="height_reward must be one of 'per_step', 'new_max', got 'max'"):
+        HopperEnv(height_reward="max")
 
 
 @pytest.mark.parametrize("kwargs", [{"decimation": 0}, {"decimation": 2.5}, {"tau_max": -1.0},

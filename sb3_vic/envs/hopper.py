@@ -27,6 +27,22 @@ MIN_JUMP_HEIGHT = 0.1
 PASSIVE_POSTURE, PASSIVE_KP, PASSIVE_KD = (0.6, -1.2), 5.0, 0.1
 #: its drop heights, m (above 0.5 m the bent leg folds onto its limit and the peak stops rising)
 DROP_HEIGHTS = (0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5)
+#: ``height_reward="new_max"``: the kernel's top, m of base height over the ground (a 0.5 m jump), its value
+#: below and above the stretched height, and its curvature (after the authors' environment code)
+KERNEL_TOP, KERNEL_GROUND, KERNEL_AIR, KERNEL_CURVE = STRETCHED_HEIGHT + 0.5, (0.0, 0.2), (0.75, 4.0), 5.0
+HEIGHT_REWARDS = ("per_step", "new_max")
+IMPACT_SHAPES = ("excess", "above_limit")
+
+
+def height_kernel(h: float) -> float:
+    """The ``new_max`` height reward's kernel of the base height ``h`` over the ground (m): linear from
+    0 to 0.2 up to the stretched height, then 0.75 rising steeply and flattening to 4.0 at ``KERNEL_TOP``
+    (``exp(5 u)`` normalised, mirrored), as in the authors' environment code (third-party copy)."""
+    if h < STRETCHED_HEIGHT:
+        return KERNEL_GROUND[0] + (KERNEL_GROUND[1] - KERNEL_GROUND[0]) * max(h, 0.0) / STRETCHED_HEIGHT
+    u = (KERNEL_TOP - min(h, KERNEL_TOP)) / (KERNEL_TOP - STRETCHED_HEIGHT)  # 1 at the stretched height, 0 at the top
+    rise = (np.exp(KERNEL_CURVE * u) - 1.0) / (np.exp(KERNEL_CURVE) - 1.0)
+    return float(KERNEL_AIR[1] - rise * (KERNEL_AIR[1] - KERNEL_AIR[0]))
 
 
 class HopperEnv(ImpedanceEnv):
@@ -39,11 +55,17 @@ class HopperEnv(ImpedanceEnv):
 
     Reward terms, per env step (``info["reward_terms"]``):
 
-    - ``height``: ``height_weight * h``, with ``h`` the base height over the current ground (m);
+    - ``height``: with ``height_reward="per_step"`` (default), ``height_weight * h``, with ``h``
+      the base height over the current ground (m); with ``"new_max"`` (the authors' environment
+      code), ``height_weight`` times the rise of the episode's highest :func:`height_kernel`
+      value, so only a new maximum pays (0 at the first step);
     - ``flight_bonus``: ``flight_weight * max(0, h - 0.345)``; only reachable in flight,
-      since 0.345 m is the hip height with the leg fully stretched;
-    - ``impact``: ``-impact_weight * max(0, F / (m g) - impact_threshold)``, with ``F`` the
-      peak robot-ground normal force over the env step (N), in body weights;
+      since 0.345 m is the hip height with the leg fully stretched (0 under ``"new_max"``,
+      whose kernel already jumps at that height);
+    - ``impact``: ``-impact_weight * max(0, F / (m g) - impact_threshold)`` with
+      ``impact_shape="excess"`` (default), ``F`` the peak robot-ground normal force over the
+      env step (N) in body weights; with ``"above_limit"`` (the authors' code),
+      ``-impact_weight * F / (m g)`` when above ``impact_threshold``, the threshold not subtracted;
     - ``smoothness``: ``-smoothness_weight * ||tau_t - tau_{t-1}||^2`` on the mean torque
       of consecutive env steps (Nm);
     - optional, where their weight is > 0 (off by default), as in the authors' environment code:
@@ -64,6 +86,8 @@ class HopperEnv(ImpedanceEnv):
         randomize_ground: whether the ground moves; if False it stays at height 0.
         ground_range: ``(low, high)`` ground heights, m.
         ground_change_interval: ``(low, high)`` seconds between ground changes.
+        height_reward: ``"per_step"`` or ``"new_max"`` (above).
+        impact_shape: ``"excess"`` or ``"above_limit"`` (above).
         divergence_velocity: joint speed (rad/s) taken as a diverged simulation (truncates).
         actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`); None: ideal.
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
@@ -111,6 +135,8 @@ class HopperEnv(ImpedanceEnv):
         smoothness_weight: float = 0.01,
         target_smoothness_weight: float = 0.0,
         gain_smoothness_weight: float = 0.0,
+        height_reward: str = "per_step",
+        impact_shape: str = "excess",
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
         render_mode: str | None = None,
@@ -126,6 +152,11 @@ class HopperEnv(ImpedanceEnv):
                         "smoothness": w["smoothness_weight"], "target_smoothness": w["target_smoothness_weight"],
                         "gain_smoothness": w["gain_smoothness_weight"]}
         self.impact_threshold = w["impact_threshold"]
+        for name, value, allowed in (("height_reward", height_reward, HEIGHT_REWARDS),
+                                     ("impact_shape", impact_shape, IMPACT_SHAPES)):
+            if value not in allowed:
+                raise ValueError(f"{name} must be one of {', '.join(map(repr, allowed))}, got {value!r}")
+        self.height_reward, self.impact_shape = height_reward, impact_shape
         super().__init__(
             q_low=np.array([-1.2, -2.4]),
             q_high=np.array([1.2, 2.4]),
@@ -194,6 +225,7 @@ class HopperEnv(ImpedanceEnv):
         self._peak_force = 0.0
         self._tau_mean_prev = [0.0, 0.0]
         self._previous_command: dict[str, np.ndarray] | None = None
+        self._highest_kernel: float | None = None
 
     # --- per step -----------------------------------------------------------------------
     def foot_clearance(self) -> float:
@@ -243,10 +275,22 @@ class HopperEnv(ImpedanceEnv):
         tau_mean = [t / self.decimation for t in self._tau_sum]
         change = sum((now - before) ** 2 for now, before in zip(tau_mean, self._tau_mean_prev))
         self._tau_mean_prev = tau_mean
+        force_bw = self._peak_force / BODY_WEIGHT
+        if self.impact_shape == "excess":
+            impact = max(0.0, force_bw - self.impact_threshold)
+        else:
+            impact = force_bw if force_bw > self.impact_threshold else 0.0
+        if self.height_reward == "per_step":
+            height, flight_bonus = h, max(0.0, h - STRETCHED_HEIGHT)
+        else:
+            kernel = height_kernel(h)
+            height = 0.0 if self._highest_kernel is None else max(0.0, kernel - self._highest_kernel)
+            self._highest_kernel = kernel if self._highest_kernel is None else max(kernel, self._highest_kernel)
+            flight_bonus = 0.0
         terms = {
-            "height": w["height"] * h,
-            "flight_bonus": w["flight"] * max(0.0, h - STRETCHED_HEIGHT),
-            "impact": -w["impact"] * max(0.0, self._peak_force / BODY_WEIGHT - self.impact_threshold),
+            "height": w["height"] * height,
+            "flight_bonus": w["flight"] * flight_bonus,
+            "impact": -w["impact"] * impact,
             "smoothness": -w["smoothness"] * change,
         }
         previous, command = self._previous_command, self._command
