@@ -14,6 +14,7 @@ A sweep config is YAML::
       - env: sb3_vic/Hopper-FixedGain-v0
         env_kwargs: {kp: [1.0, 3.0, 5.0, 10.0]}   # a list is a grid axis; a per-joint value is
                                                   # one point of it: kp: [[300, 300, 150, ...]]
+                                                  # {per_seed: [0, 1, 2]}: seed s takes value s mod 3
         seeds: [0, 1, 2]                          # optional, per arm
         hyperparams: {noise_std: 0.2}             # optional, per arm
 
@@ -66,11 +67,13 @@ class Trial:
     env_kwargs: dict[str, Any]
     seed: int
     hyperparams: dict[str, Any]
+    per_seed: tuple[str, ...] = ()  # env kwargs whose value follows the seed: one arm across their values
 
     @property
     def arm(self) -> str:
-        """The arm's label: algo, env and kwargs, e.g. ``td3 Hopper-FixedGain-v0 kp=5.0``."""
-        kwargs = " ".join(f"{k}={v}" for k, v in sorted(self.env_kwargs.items()))
+        """The arm's label: algo, env and kwargs, e.g. ``td3 Hopper-FixedGain-v0 kp=5.0``
+        (``circle=per_seed`` for a kwarg that follows the seed)."""
+        kwargs = " ".join(f"{k}={'per_seed' if k in self.per_seed else v}" for k, v in sorted(self.env_kwargs.items()))
         return " ".join(filter(None, [self.algo, self.env_id.split("/")[-1], kwargs]))
 
     @property
@@ -93,6 +96,12 @@ def load_sweep(path: Path) -> dict[str, Any]:
                                                        for a in sweep["arms"] if "seeds" in a]:
         if not isinstance(seeds, list) or not seeds or not all(_is_int(s) for s in seeds):
             raise ConfigError(f"{path}: {where} must be a non-empty list of integers, got {seeds!r}")
+    for arm in sweep["arms"]:
+        for name, value in (arm.get("env_kwargs") or {}).items():
+            if isinstance(value, dict) and "per_seed" in value and not (
+                    _is_per_seed(value) and isinstance(value["per_seed"], list) and value["per_seed"]):
+                raise ConfigError(f"{path}: arm {arm['env']}: env_kwargs {name}: per_seed takes a non-empty list "
+                                  f"of values, one per seed (seed s takes value s mod its length), got {value!r}")
     for key, minimum in (("eval_freq", -1), ("eval_episodes", 1)):
         if key in sweep and not (_is_int(sweep[key]) and sweep[key] >= minimum):
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {sweep[key]!r}")
@@ -104,17 +113,26 @@ def _is_int(value: Any) -> bool:
 
 
 def expand(sweep: dict[str, Any]) -> list[Trial]:
-    """Every trial of the grid: algo x arm x env-kwarg grid x seeds."""
+    """Every trial of the grid: algo x arm x env-kwarg grid x seeds. An env kwarg given as
+    ``{per_seed: [v0, v1, ...]}`` is no axis: the trial of seed ``s`` takes ``v[s % len(v)]``
+    (the paper's arm trainings: "each with a different circle")."""
     algos = sweep.get("algo", "td3")
     trials = []
     for algo in algos if isinstance(algos, list) else [algos]:
         for arm in sweep["arms"]:
-            grid = {k: v if isinstance(v, list) else [v] for k, v in (arm.get("env_kwargs") or {}).items()}
+            kwargs = arm.get("env_kwargs") or {}
+            per_seed = {k: v["per_seed"] for k, v in kwargs.items() if _is_per_seed(v)}
+            grid = {k: v if isinstance(v, list) else [v] for k, v in kwargs.items() if k not in per_seed}
             for values in itertools.product(*grid.values()):
                 for seed in arm.get("seeds", sweep["seeds"]):
-                    trials.append(Trial(algo, arm["env"], dict(zip(grid, values)), int(seed),
-                                        dict(arm.get("hyperparams") or {})))
+                    chosen = {k: v[int(seed) % len(v)] for k, v in per_seed.items()}
+                    trials.append(Trial(algo, arm["env"], {**dict(zip(grid, values)), **chosen}, int(seed),
+                                        dict(arm.get("hyperparams") or {}), tuple(per_seed)))
     return trials
+
+
+def _is_per_seed(value: Any) -> bool:
+    return isinstance(value, dict) and set(value) == {"per_seed"}
 
 
 def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:

@@ -35,6 +35,24 @@ def test_grid_expansion():
     assert len({t.name for t in trials}) == len(trials)
 
 
+def test_a_per_seed_kwarg_follows_the_seed_within_one_arm(tmp_path):
+    """The paper's arm trainings: each seed draws another circle, and the six make one arm."""
+    sweep = {"seeds": [0, 1, 2, 3, 4, 5, 6], "arms": [
+        {"env": "sb3_vic/KukaCircleHeight-VariableGain-v0",
+         "env_kwargs": {"circle": {"per_seed": [0, 1, 2, 3, 4, 5]}, "target_span": [0.1, 0.2]}}]}
+    trials = expand(sweep)
+    assert len(trials) == 2 * 7 and {t.env_kwargs["circle"] for t in trials} == set(range(6))
+    assert all(t.env_kwargs["circle"] == t.seed % 6 for t in trials)
+    assert {t.arm for t in trials} == {"td3 KukaCircleHeight-VariableGain-v0 circle=per_seed target_span=0.1",
+                                       "td3 KukaCircleHeight-VariableGain-v0 circle=per_seed target_span=0.2"}
+    assert len({t.name for t in trials}) == len(trials)
+    path = tmp_path / "s.yml"
+    path.write_text("out: x\nn_timesteps: 100\nseeds: [0]\n"
+                    "arms: [{env: sb3_vic/KukaCircle-Torque-v0, env_kwargs: {circle: {per_seed: []}}}]\n")
+    with pytest.raises(ValueError, match="env_kwargs circle: per_seed takes a non-empty list of values"):
+        load_sweep(path)
+
+
 def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
     sweep = sweep_config(tmp_path, [3.0, 5.0])
     counts = run_sweep(sweep, max_workers=2)
