@@ -6,8 +6,10 @@ Writes to ``RUN_DIR/export/`` (or ``--out``):
   Each holds the observation normalisation (if the run used ``normalize``), the deterministic
   actor and the parametrisation's map onto the joint-impedance command, in SI units (rad,
   Nm/rad, Nm s/rad, Nm). ``obs`` is the env's raw observation, shape ``(batch, obs_dim)``
-  float32; ``q`` the measured joint positions, shape ``(batch, n_joints)`` float64, which only
-  the ``"relative"`` target map reads. The outputs are float64, shape ``(batch, n_joints)``.
+  float32; ``q`` the base of the target map, shape ``(batch, n_joints)`` float64: the measured
+  joint positions for ``"relative"``, the previous step's ``q_des`` (the measured positions at
+  the first step) for ``"incremental"``; the other maps ignore it. The outputs are float64,
+  shape ``(batch, n_joints)``.
 - ``policy.json``: the env id, joint order, units, decimation, physics and policy rates, the
   parametrisation with its gains or gain ranges, the target map, and the files' inputs and outputs.
 
@@ -42,6 +44,9 @@ from sb3_vic.wrappers.control import ImpedanceAction
 
 OUTPUTS = ("q_des", "kp", "kd", "tau_ff")
 FILES = ("policy.pt", "policy.onnx", "policy.json")
+#: what the files' ``q`` input is, per target map (the others ignore it)
+BASE_OF_MAP = {"relative": "measured joint positions, rad",
+               "incremental": "the previous step's q_des output (the measured joint positions at the first step), rad"}
 
 
 class ImpedancePolicy(nn.Module):
@@ -69,7 +74,7 @@ class ImpedancePolicy(nn.Module):
         f64 = {"dtype": torch.float64}
         self.has_targets = isinstance(control, PositionTargets)
         self.variable = isinstance(control, VariableGainPD)
-        self.relative = self.has_targets and control.target_map == "relative"
+        self.relative = self.has_targets and control.target_map in ("relative", "incremental")
         self.log_scale = self.variable and control.scale == "log"
         zeros = np.zeros(n)
         self.register_buffer("q_low", torch.as_tensor(control.q_low, **f64))
@@ -181,7 +186,8 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
         "target_span_rad": getattr(control, "target_span", np.zeros(0)).tolist() or None,
         "gains": gains, "observation_normalization_included": normalized,
         "inputs": {"obs": f"float32 (batch, {env.observation_space.shape[0]}): the env's raw observation",
-                   "q": f"float64 (batch, {robot.n_joints}): measured joint positions, rad"},
+                   "q": f"float64 (batch, {robot.n_joints}): "
+                        f"{BASE_OF_MAP.get(getattr(control, 'target_map', None), 'ignored (any values)')}"},
         "outputs": {name: f"float64 (batch, {robot.n_joints})" for name in OUTPUTS},
         "law": "tau = clip(kp (q_des - q) - kd dq + tau_ff, -tau_max, tau_max), at physics_rate_hz, the command "
                "held for decimation physics steps",

@@ -24,6 +24,8 @@ CASES = {  # name: (id, env kwargs, hyperparameters)
     "arm-fixed-nominal": ("KukaCircle-FixedGain-v0", {"target_map": "nominal", "target_span": 0.5}, {}),
     "arm-variable-relative": ("KukaCircle-VariableGain-v0", {"target_map": "relative", "target_span": 0.1},
                               {"algo": "sac"}),
+    "arm-variable-incremental": ("KukaCircle-VariableGain-v0", {"target_map": "incremental", "target_span": 0.05},
+                                 {}),
 }
 
 
@@ -47,17 +49,20 @@ def test_exported_policies_give_the_python_command_to_1e_5_over_1000_steps(tmp_p
     observations, positions, commands = [], [], []
     obs, _ = env.reset(seed=0)
     control = env.unwrapped
+    incremental, base = kwargs.get("target_map") == "incremental", None  # the map's base: see export's docstring
     while len(observations) < 1000:
         policy_obs = normalizer.normalize_obs(obs) if isinstance(normalizer, VecNormalize) else obs
         action, _ = model.predict(policy_obs, deterministic=True)
-        q = control.measured_q
+        q = base if incremental and base is not None else control.measured_q
         observations.append(obs)
         positions.append(q)
         obs, _, terminated, truncated, info = env.step(action)
+        base = info["q_des"]
         commands.append(np.concatenate([info[key] for key in ("q_des", "kp", "kd")] + [info["tau_ff"]
                                        if "tau_ff" in info else np.asarray(env.unwrapped._command["tau_ff"])]))
         if terminated or truncated:
             obs, _ = env.reset()
+            base = None
     env.close()
     expected = np.array(commands)
     obs_batch, q_batch = np.array(observations, dtype=np.float32), np.array(positions, dtype=np.float64)

@@ -1,4 +1,4 @@
-"""The three target maps of the PD parametrisations, and the command-space check of every wrapper."""
+"""The four target maps of the PD parametrisations, and the command-space check of every wrapper."""
 
 import gymnasium as gym
 import numpy as np
@@ -34,6 +34,32 @@ def test_relative_map_moves_from_the_measured_position_and_stays_within_the_limi
     np.testing.assert_allclose(env.target_action(q + [0.1, -0.2]), [0.5, -1.0])
 
 
+def test_incremental_map_moves_the_previous_target_so_stiffness_pulls_a_pushed_arm_back():
+    env = gym.make("sb3_vic/KukaCircle-FixedGain-v0", target_map="incremental", target_span=0.05)
+    env.reset(seed=0)
+    control = env.unwrapped
+    start = control.measured_q
+    step = np.zeros(7)
+    step[1] = -1.0  # lean back, away from the table
+    _, _, _, _, info = env.step(step)
+    np.testing.assert_allclose(info["q_des"], start + 0.05 * step)  # the first step moves from the measured q
+    for _ in range(3):  # the target accumulates, wherever the arm lags
+        _, _, _, _, info = env.step(step)
+    np.testing.assert_allclose(info["q_des"], start + 4 * 0.05 * step)
+    held = info["q_des"]
+    for _ in range(25):  # a = 0 holds the target: the arm settles onto it (a relative map would stop where it is)
+        _, _, _, _, info = env.step(np.zeros(7))
+        np.testing.assert_allclose(info["q_des"], held)
+    assert np.abs(control.measured_q - held).max() < 0.02
+    wrapper = env.get_wrapper_attr("target_action")  # its inverse is relative to the held target
+    np.testing.assert_allclose(wrapper(held + 0.025), np.full(7, 0.5))
+    env.reset(seed=1)  # a new episode starts again from its measured positions
+    start = control.measured_q
+    _, _, _, _, info = env.step(np.zeros(7))
+    np.testing.assert_allclose(info["q_des"], start)
+    assert np.abs(start - held).max() > 0.05
+
+
 def test_range_map_is_the_wrappers_default_and_spans_the_joint_limits(hopper):
     env = VariableGainPD(hopper, kp_range=(0.5, 10.0))
     assert env.target_map == "range"
@@ -57,7 +83,8 @@ def test_the_arm_ids_default_to_the_relative_map_and_still_give_the_range_map_on
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    ({"target_map": "absolute"}, "target_map must be one of 'range', 'nominal', 'relative', got 'absolute'"),
+    ({"target_map": "absolute"},
+     "target_map must be one of 'range', 'nominal', 'relative', 'incremental', got 'absolute'"),
     ({"target_map": "nominal", "target_span": 1.0}, r"target_span 1.0 around the nominal posture .* leaves the "
                                                     r"joint limits .* at joints \[0\]"),
     ({"target_map": "relative", "target_span": 0.0}, "target_span must be finite and > 0"),

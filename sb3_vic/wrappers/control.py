@@ -12,7 +12,13 @@ joint-position actions do:
 - ``"range"``: ``-1`` is the lower joint limit, ``+1`` the upper one;
 - ``"nominal"``: ``q_nominal + a * target_span``, around the robot's ``nominal_posture``;
 - ``"relative"``: ``q + a * target_span``, around the joint positions measured after the last
-  step (clipped to the joint limits), like robosuite's delta actions.
+  step (clipped to the joint limits), like robosuite's delta actions and Isaac Lab's relative
+  joint action. The target then follows the arm: the stiffness acts only within one env step,
+  and a pushed arm is not pulled back;
+- ``"incremental"``: ``q_des_prev + a * target_span``, around the previous step's target (the
+  measured positions at reset; clipped to the joint limits): the action moves the target, so
+  ``a = 0`` holds it and the stiffness pulls the arm back to a trajectory, as the paper's
+  impedance means. The map keeps that target as state.
 """
 
 from __future__ import annotations
@@ -25,7 +31,7 @@ from gymnasium import spaces
 
 from sb3_vic.envs.base import COMMAND_KEY_SET
 
-TARGET_MAPS = ("range", "nominal", "relative")
+TARGET_MAPS = ("range", "nominal", "relative", "incremental")
 
 
 class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
@@ -94,10 +100,11 @@ class PositionTargets(ImpedanceAction):
     """Base class of the PD parametrisations: the first ``n_joints`` action entries are targets.
 
     Args:
-        target_map: ``"range"``, ``"nominal"`` or ``"relative"`` (module docstring).
-        target_span: half-width of the ``"nominal"`` and ``"relative"`` maps, rad, > 0, scalar
-            or per joint; ``"nominal"`` must stay within the joint limits. ``"range"`` spans the
-            joint limits and ignores it, so ``target_map="range"`` alone asks an id for that map.
+        target_map: ``"range"``, ``"nominal"``, ``"relative"`` or ``"incremental"`` (module docstring).
+        target_span: half-width of the other maps, rad, > 0, scalar or per joint (per env step
+            for ``"relative"`` and ``"incremental"``); ``"nominal"`` must stay within the joint
+            limits. ``"range"`` spans the joint limits and ignores it, so ``target_map="range"``
+            alone asks an id for that map.
     """
 
     has_position_targets = True
@@ -107,6 +114,7 @@ class PositionTargets(ImpedanceAction):
         if target_map not in TARGET_MAPS:
             raise ValueError(f"target_map must be one of {', '.join(map(repr, TARGET_MAPS))}, got {target_map!r}")
         self.target_map = target_map
+        self.last_target: np.ndarray | None = None  # the incremental map's base: the last target sent
         n = self.n_joints
         if target_map == "range":  # target_span is the other maps' (an id's default may carry one)
             self.target_center, self.target_span = (self.q_high + self.q_low) / 2, (self.q_high - self.q_low) / 2
@@ -124,12 +132,23 @@ class PositionTargets(ImpedanceAction):
                                  f"at joints {outside}")
             self.target_center = nominal
 
+    def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
+        obs, info = super().reset(**kwargs)
+        self.last_target = None  # the incremental map starts from the measured positions
+        return obs, info
+
     def joint_targets(self, a: np.ndarray) -> np.ndarray:
-        """Desired joint positions (rad) for target actions ``a`` in ``[-1, 1]^n``."""
-        if self.target_map == "relative":
-            q = self.get_wrapper_attr("measured_q")
-            return np.clip(q + a * self.target_span, self.q_low, self.q_high)
+        """Desired joint positions (rad) for target actions ``a`` in ``[-1, 1]^n`` in the current state."""
+        if self.target_map in ("relative", "incremental"):
+            base = self.last_target if self.target_map == "incremental" and self.last_target is not None else (
+                self.get_wrapper_attr("measured_q"))
+            return np.clip(base + a * self.target_span, self.q_low, self.q_high)
         return self.target_center + a * self.target_span
+
+    def sent_targets(self, a: np.ndarray) -> np.ndarray:
+        """:meth:`joint_targets` of the action being sent, remembered as the incremental map's next base."""
+        self.last_target = self.joint_targets(a)
+        return self.last_target
 
     def target_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """The lowest and highest desired positions (rad) an action can command in the current state."""
@@ -137,7 +156,7 @@ class PositionTargets(ImpedanceAction):
 
     def target_action(self, q_des: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`joint_targets` (in the current state), clipped to ``[-1, 1]``."""
-        center = self.get_wrapper_attr("measured_q") if self.target_map == "relative" else self.target_center
+        center = self.joint_targets(np.zeros(self.n_joints))  # where a = 0 puts the target
         return np.clip((np.asarray(q_des) - center) / self.target_span, -1.0, 1.0)
 
 
@@ -169,7 +188,7 @@ class FixedGainPD(PositionTargets):
         self.kd = per_joint("kd", kd, n, positive=False)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        return {"q_des": self.joint_targets(a), "kp": self.kp, "kd": self.kd, "tau_ff": self._zeros}
+        return {"q_des": self.sent_targets(a), "kp": self.kp, "kd": self.kd, "tau_ff": self._zeros}
 
 
 class VariableGainPD(PositionTargets):
@@ -240,7 +259,7 @@ class VariableGainPD(PositionTargets):
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         n = self.n_joints
         kp = self.stiffness(a[n:])
-        return {"q_des": self.joint_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": self._zeros}
+        return {"q_des": self.sent_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": self._zeros}
 
 
 def per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
