@@ -16,3 +16,10 @@ arms:
   - env: sb3_vic/KukaCircleHeight-VariableGain-v0
     env_kwargs: {reward: linear}
     seeds: [0]
+  # round 2: the incremental target map (a = 0 holds the target), under both rewards
+  - env: sb3_vic/KukaCircleHeight-VariableGain-v0
+    env_kwargs: {reward: kernel, target_map: incremental, target_span: 0.05}
+    seeds: [0]
+  - env: sb3_vic/KukaCircleHeight-VariableGain-v0
+    env_kwargs: {reward: linear, target_map: incremental, target_span: 0.05}
+    seeds: [0]

@@ -1,0 +1,62 @@
+"""Physical learning curves of an arm sweep: ``python benchmarks/arm_task_curves.py SWEEP_DIR OUT.png``.
+
+Returns of different reward shapes are on different scales, so arms of the arm task are compared
+on what the policy does. For each trial it plots the robot's metrics that the evaluation callback
+logs at every evaluation (``eval_metrics/<name>`` in ``progress.csv``: one deterministic episode
+of the current policy, the same seed each time): circle error (cm), circle progress and mean
+|force error| (N), one line per trial, coloured by arm.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+
+from sb3_vic.plots import plt
+
+PANELS = (("eval_metrics/circle_error", "circle error (cm)", 100.0),
+          ("eval_metrics/circle_progress", "circle progress (1: commanded pace)", 1.0),
+          ("eval_metrics/force_error", "mean |force error| in contact (N)", 1.0))
+
+
+def curves(run_dir: Path) -> dict[str, tuple[list[int], list[float]]]:
+    """Per metric, the env steps and values of a run's evaluations (the k-th row of metrics in
+    ``progress.csv`` belongs to the k-th evaluation of ``evaluations.npz``; NaN where undefined)."""
+    rows = [row for row in csv.DictReader(open(run_dir / "progress.csv")) if row.get(PANELS[0][0])]
+    steps = np.load(run_dir / "evaluations.npz")["timesteps"][:len(rows)].tolist()
+    return {key: (steps, [float(r[key]) if r.get(key) else float("nan") for r in rows]) for key, _, _ in PANELS}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("sweep_dir", type=Path)
+    parser.add_argument("out", type=Path)
+    args = parser.parse_args()
+    trials = [json.loads(f.read_text()) | {"folder": f.parent}
+              for f in sorted((args.sweep_dir / "trials").glob("*/result.json"))]
+    arms = list(dict.fromkeys(t["arm"] for t in trials))
+    colours = dict(zip(arms, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
+    fig, axes = plt.subplots(1, len(PANELS), figsize=(5.0 * len(PANELS), 3.8))
+    for trial in trials:
+        data = curves(trial["folder"] / trial["run_dir"])
+        for ax, (key, label, scale) in zip(axes, PANELS):
+            steps, values = data[key]
+            ax.plot(steps, [v * scale for v in values], color=colours[trial["arm"]], alpha=0.8,
+                    label=f"{' '.join(trial['arm'].split(' ')[2:])} seed {trial['seed']}")
+            ax.set_xlabel("env steps")
+            ax.set_ylabel(label)
+    axes[0].set_ylim(0, 10)
+    axes[2].set_ylim(0, 10)
+    axes[0].legend(fontsize=6)
+    fig.suptitle(f"{args.sweep_dir.name}: one evaluation episode of the current policy per point")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=90)
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
