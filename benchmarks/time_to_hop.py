@@ -1,11 +1,12 @@
-"""Wall-clock time and env steps until a TD3 Hopper-VariableGain run first hops: ``python benchmarks/time_to_hop.py``.
+"""Wall-clock time and env steps until a Hopper-VariableGain run first hops: ``python benchmarks/time_to_hop.py``.
 
 "First hops" means: a deterministic evaluation episode (env seed 1000, ground moving) has at
 least two hops (flights of 0.1 s or more) whose mean jump height is at least 0.1 m: the
 hopper's ``solved_criteria`` (a freshly initialised policy can bounce, not hop). The check runs
 every ``--check-every`` env steps; its own time counts. Each seed trains in its own process
-with one torch thread, ``--workers`` side by side, with the packaged zoo config (plus any
-``--hyperparams`` and ``--env-kwargs``), and stops at the first hop or at ``--max-steps``.
+with one torch thread, ``--workers`` side by side, with the ``--algo``'s packaged zoo config
+(default TD3; plus any ``--hyperparams`` and ``--env-kwargs``, or another ``--conf-file``), and
+stops at the first hop or at ``--max-steps``.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ ENV_ID = "sb3_vic/Hopper-VariableGain-v0"
 
 
 def time_to_hop(seed: int, hyperparams: list[str], env_kwargs: list[str], max_steps: int, check_every: int,
-                backend: str) -> dict[str, Any]:
+                backend: str, algo: str = "td3", conf_file: str | None = None) -> dict[str, Any]:
     import torch
     from stable_baselines3.common.callbacks import BaseCallback
 
@@ -31,7 +32,7 @@ def time_to_hop(seed: int, hyperparams: list[str], env_kwargs: list[str], max_st
     from sb3_vic.training import make_envs, new_model, run_config
 
     torch.set_num_threads(1)
-    config = run_config("td3", ENV_ID, seed, overrides=parse_key_values(hyperparams, "--hyperparams"),
+    config = run_config(algo, ENV_ID, seed, conf_file, overrides=parse_key_values(hyperparams, "--hyperparams"),
                         env_kwargs=parse_key_values(env_kwargs, "--env-kwargs"), backend=backend)
     env = make_envs(config, seed, int(config["hyperparams"].get("n_envs", 1)))
     model = new_model(config, env, device="cpu")
@@ -63,12 +64,15 @@ def main() -> None:
     parser.add_argument("--check-every", type=int, default=2000)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--backend", default="sb3", help="sb3 or sbx")
+    parser.add_argument("--algo", default="td3", help="ddpg, td3, sac, tqc or crossq")
+    parser.add_argument("--conf-file", help="zoo YAML to read the entry from (default: the packaged one)")
     args = parser.parse_args()
     with ProcessPoolExecutor(args.workers) as pool:
         runs = list(pool.map(time_to_hop, args.seeds, [args.hyperparams] * len(args.seeds),
                              [args.env_kwargs] * len(args.seeds),
                              [args.max_steps] * len(args.seeds), [args.check_every] * len(args.seeds),
-                             [args.backend] * len(args.seeds)))
+                             [args.backend] * len(args.seeds), [args.algo] * len(args.seeds),
+                             [args.conf_file] * len(args.seeds)))
     hopped = [r for r in runs if r["steps"] is not None]
     for r in runs:
         print(f"seed {r['seed']}: " + (f"first hopped after {r['steps']} steps, {r['seconds']:.0f} s" if r["steps"]

@@ -1,9 +1,9 @@
-# Issue 17, point 3: each hopper arm tuned with the same effort. 8 trials per arm, 30k env steps at most,
+# Issue 17, point 3: each hopper arm tuned with the same effort. 6 trials per arm, 30k env steps at most,
 # ASHA cutting at 10k; the first trial of each arm runs the packaged entry's values.
 out: sweeps/tuning/hopper
 algo: td3
 n_timesteps: 30000
-trials: 8
+trials: 6
 eval_freq: 5000
 eval_episodes: 3
 grace_period: 10000

@@ -1,12 +1,12 @@
-# Issue 17, point 3: the arm's two best parametrisations, each tuned with the same effort. 8 trials
-# per arm, 60k env steps at most, ASHA cutting at 20k; the first trial of each arm runs the packaged entry's values.
+# Issue 17, point 3: the arm's two best parametrisations, each tuned with the same effort. 6 trials
+# per arm, 40k env steps at most, ASHA cutting at 10k; the first trial of each arm runs the packaged entry's values.
 out: sweeps/tuning/kuka
 algo: td3
-n_timesteps: 60000
-trials: 8
+n_timesteps: 40000
+trials: 6
 eval_freq: 10000
 eval_episodes: 3
-grace_period: 20000
+grace_period: 10000
 seed: 0
 arms:
   - env: sb3_vic/KukaCircleHeight-FixedGain-v0
