@@ -1,0 +1,34 @@
+algo: td3
+backend: sb3
+env_id: sb3_vic/KukaCircleHeight-FixedGain-v0
+seed: 0
+conf_file: /work/main/sb3_vic/zoo_configs/td3.yml
+env_kwargs: {}
+env_defaults:
+  table_height_range:
+  - 0.8
+  - 1.0
+  kp:
+  - 300.0
+  - 300.0
+  - 150.0
+  - 150.0
+  - 50.0
+  - 30.0
+  - 10.0
+  target_map: relative
+  target_span: 0.1
+hyperparams:
+  n_timesteps: 40000
+  policy: MlpPolicy
+  learning_rate: 0.0005516668234576248
+  buffer_size: 200000
+  learning_starts: 5000
+  batch_size: 256
+  gamma: 0.98
+  train_freq: 4
+  gradient_steps: 1
+  noise_type: normal
+  noise_std: 0.24355842235855418
+  policy_kwargs: dict(net_arch=[128, 128])
+sb3_vic_version: 0.1.0
