@@ -1,0 +1,14 @@
+out: sweeps/results/hopper_tuned_check
+algo: td3
+conf_file: sweeps/tuning/hopper/tuned.yml
+n_timesteps: 30000
+seeds:
+- 1
+- 2
+- 3
+eval_freq: 5000
+eval_episodes: 5
+arms:
+- env: sb3_vic/Hopper-Torque-v0
+- env: sb3_vic/Hopper-FixedGain-v0
+- env: sb3_vic/Hopper-VariableGain-v0
