@@ -326,6 +326,8 @@ def main(argv: list[str] | None = None) -> None:
         path = run_tuning(load_tune_config(args.config), args.address, args.workers)
     except ConfigError as error:
         sys.exit(f"sb3_vic.tune: error: {error}")
+    except ImportError as error:  # ray without its tune extra, or no optuna
+        sys.exit(f"sb3_vic.tune: error: {error}; install them with pip install 'sb3_vic[sweep]'")
     except KeyboardInterrupt:
         sys.exit(130)
     print(f"wrote {path}; the evidence is {path.parent / 'tuning.md'}")
