@@ -86,6 +86,11 @@ def parse_key_values(pairs: list[str] | None, flag: str) -> dict[str, Any]:
     return result
 
 
+def is_int(value: Any) -> bool:
+    """Whether a config value is an integer (YAML's ``true`` is not)."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
 def packaged_config(algo: str) -> Path:
     """Path of the config shipped with the package for ``algo`` (``zoo_configs/<algo>.yml``)."""
     return Path(str(resources.files("sb3_vic.zoo_configs") / f"{algo}.yml"))
@@ -126,3 +131,9 @@ def entry_for(config: dict[str, dict[str, Any]], env_id: str, path: str | Path) 
     if "n_timesteps" not in entry:
         raise ConfigError(f"the entry for {env_id} in {path} lacks n_timesteps")
     return entry
+
+
+def packaged_entry(algo: str, env_id: str) -> dict[str, Any]:
+    """The packaged zoo config's entry of ``algo`` for ``env_id`` (ConfigError if it has none)."""
+    path = packaged_config(algo)
+    return entry_for(load_config(path), env_id, path)

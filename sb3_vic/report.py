@@ -120,10 +120,15 @@ def load_trials(sweep_dir: Path) -> dict[str, list[dict]]:
     return dict(arms)
 
 
+def final_scores(arms: dict[str, list[dict]]) -> dict[str, np.ndarray]:
+    """Each arm's final scores, shape ``(trials,)``."""
+    return {arm: np.array([t["final"] for t in trials]) for arm, trials in arms.items()}
+
+
 def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
     """One row of statistics per arm: final-score mean and IQM with CIs, the solved fractions and the
     median of each robot metric over the trials' final measurements (None where no trial has one)."""
-    finals = {arm: np.array([t["final"] for t in trials]) for arm, trials in arms.items()}
+    finals = final_scores(arms)
     metrics = _rliable()[1]
     means, mean_cis = interval_estimates(finals, metrics.aggregate_mean)
     iqms, iqm_cis = interval_estimates(finals, metrics.aggregate_iqm)
@@ -237,8 +242,7 @@ def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
 def performance_profiles(arms: dict[str, list[dict]], labels: list[str], path: Path) -> None:
     """rliable's score distributions: the fraction of each arm's trials scoring above tau, with 95 % CIs."""
     library, _, plot_utils = _rliable()
-    finals = {label.replace("\n", " "): np.array([t["final"] for t in trials])[:, None]
-              for label, trials in zip(labels, arms.values())}
+    finals = {label.replace("\n", " "): scores[:, None] for label, scores in zip(labels, final_scores(arms).values())}
     every = np.concatenate(list(finals.values()))
     taus = np.linspace(every.min(), every.max(), 51) if every.max() > every.min() else every[0]
     profiles, cis = library.create_performance_profile(finals, taus, reps=PAIR_RESAMPLES)
@@ -273,8 +277,7 @@ def report(sweep_dir: Path, solved: float | None = None) -> Path:
     out = sweep_dir / "report"
     out.mkdir(exist_ok=True)
     rows = arm_rows(arms, solved)
-    finals = {arm: np.array([t["final"] for t in trials]) for arm, trials in arms.items()}
-    improvements = improvement_probabilities(finals)
+    improvements = improvement_probabilities(final_scores(arms))
     images = figures(arms, solved, out)
     text = "\n\n".join([f"# Sweep report: {sweep_dir}", markdown(rows, solved, improvements),
                          *(f"![{i}]({i})" for i in images)])

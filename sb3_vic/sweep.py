@@ -51,7 +51,7 @@ import yaml
 from rich.live import Live
 from rich.table import Table
 
-from sb3_vic.config import ConfigError, load_yaml
+from sb3_vic.config import ConfigError, is_int, load_yaml
 from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, read_run_config
 
 RESULT = "result.json"
@@ -94,7 +94,7 @@ def load_sweep(path: Path) -> dict[str, Any]:
         raise ConfigError(f"{path}: arms must be a list of mappings, each with an env")
     for where, seeds in [("seeds", sweep["seeds"])] + [(f"arm {a['env']}: seeds", a["seeds"])
                                                        for a in sweep["arms"] if "seeds" in a]:
-        if not isinstance(seeds, list) or not seeds or not all(_is_int(s) for s in seeds):
+        if not isinstance(seeds, list) or not seeds or not all(is_int(s) for s in seeds):
             raise ConfigError(f"{path}: {where} must be a non-empty list of integers, got {seeds!r}")
     for arm in sweep["arms"]:
         for name, value in (arm.get("env_kwargs") or {}).items():
@@ -103,13 +103,9 @@ def load_sweep(path: Path) -> dict[str, Any]:
                 raise ConfigError(f"{path}: arm {arm['env']}: env_kwargs {name}: per_seed takes a non-empty list "
                                   f"of values, one per seed (seed s takes value s mod its length), got {value!r}")
     for key, minimum in (("eval_freq", -1), ("eval_episodes", 1)):
-        if key in sweep and not (_is_int(sweep[key]) and sweep[key] >= minimum):
+        if key in sweep and not (is_int(sweep[key]) and sweep[key] >= minimum):
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {sweep[key]!r}")
     return sweep
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
 
 
 def expand(sweep: dict[str, Any]) -> list[Trial]:
@@ -210,6 +206,20 @@ def check_reachable(address: str) -> None:
                           "`ray start --head` and pass the address it prints") from None
 
 
+def start_ray(address: str | None, local_cpus: int) -> None:
+    """Join the cluster at ``address`` (checked with :func:`check_reachable` unless ``"auto"``), or, with
+    None, start a local Ray of ``local_cpus`` CPUs of its own, even where another cluster runs on this
+    machine (``ray.init`` would join it)."""
+    import ray
+
+    if address:
+        if address != "auto":
+            check_reachable(address)
+        ray.init(address=address, log_to_driver=False)
+    else:
+        ray.init(address="local", num_cpus=local_cpus, include_dashboard=False, log_to_driver=False)
+
+
 TRIAL_KEYS = ("algo", "backend", "env_id", "seed", "env_kwargs", "env_defaults", "hyperparams")
 
 
@@ -260,13 +270,7 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0, "running": 0}
     if not pending:
         return counts
-    if address:
-        if address != "auto":
-            check_reachable(address)
-        ray.init(address=address, log_to_driver=False)
-    else:
-        # "local": a new Ray of its own, even where another cluster runs on this machine (ray.init would join it)
-        ray.init(address="local", num_cpus=local_cpus, include_dashboard=False, log_to_driver=False)
+    start_ray(address, local_cpus)
     # a trial whose worker or node dies is re-run by Ray itself (max_retries), one that raises by the loop below
     remote = ray.remote(num_cpus=cpus_per_trial, max_retries=retries)(run_trial)
     threads = max(int(cpus_per_trial), 1)

@@ -54,9 +54,9 @@ from typing import Any
 
 import yaml
 
-from sb3_vic.config import ConfigError, entry_for, load_config, load_yaml, packaged_config, parse_value
+from sb3_vic.config import ConfigError, is_int, load_yaml, packaged_entry, parse_value
 from sb3_vic.runs import atomic_write_text
-from sb3_vic.sweep import check_reachable
+from sb3_vic.sweep import start_ray
 
 #: what a search may tune: the learner's main hyperparameters (rl_zoo3 names; ``net_arch`` is
 #: ``policy_kwargs``' network, the same for actor and critic)
@@ -81,13 +81,13 @@ def load_tune_config(path: Path) -> dict[str, Any]:
     config.setdefault("eval_episodes", 3)
     config.setdefault("seed", 0)
     for key, minimum in (("n_timesteps", 1), ("trials", 1), ("eval_freq", 1), ("eval_episodes", 1)):
-        if not _is_int(config[key]) or config[key] < minimum:
+        if not is_int(config[key]) or config[key] < minimum:
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {config[key]!r}")
     if config["n_timesteps"] < config["eval_freq"]:
         raise ConfigError(f"{path}: n_timesteps {config['n_timesteps']} is below one evaluation (eval_freq "
                           f"{config['eval_freq']}): no trial would report a score")
     config.setdefault("grace_period", min(2 * config["eval_freq"], config["n_timesteps"]))
-    if not _is_int(config["grace_period"]) or not config["eval_freq"] <= config["grace_period"] <= config[
+    if not is_int(config["grace_period"]) or not config["eval_freq"] <= config["grace_period"] <= config[
             "n_timesteps"]:
         raise ConfigError(f"{path}: grace_period must be an integer from eval_freq ({config['eval_freq']}) to "
                           f"n_timesteps ({config['n_timesteps']}), got {config['grace_period']!r}")
@@ -104,12 +104,8 @@ def load_tune_config(path: Path) -> dict[str, Any]:
             raise ConfigError(f"{path}: two arms on {arm['env']}: tuned.yml holds one entry per env id, so "
                               "tune arms of one id with other env_kwargs in another config")
         seen[arm["env"]] = arm
-        entry_for(load_config(packaged_config(config["algo"])), arm["env"], packaged_config(config["algo"]))
+        packaged_entry(config["algo"], arm["env"])
     return config
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
 
 
 def _check_search(path: Path, search: Any) -> None:
@@ -222,8 +218,7 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
     from ray.tune.search.optuna import OptunaSearch
 
     folder = Path(tuning["out"]).resolve() / arm_name(arm)
-    path = packaged_config(tuning["algo"])
-    start = packaged_point(entry_for(load_config(path), arm["env"], path), tuning["search"])
+    start = packaged_point(packaged_entry(tuning["algo"], arm["env"]), tuning["search"])
     searcher = OptunaSearch(metric="score", mode="max", seed=tuning["seed"],
                             points_to_evaluate=[start] if start is not None else None)
     scheduler = ASHAScheduler(time_attr="env_steps", metric="score", mode="max", max_t=tuning["n_timesteps"],
@@ -251,8 +246,7 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
 
 def tuned_entry(arm: dict[str, Any], tuning: dict[str, Any], best: dict[str, Any]) -> dict[str, Any]:
     """The arm's id's packaged zoo entry with the best trial's values."""
-    path = packaged_config(tuning["algo"])
-    return {**entry_for(load_config(path), arm["env"], path), **overrides_of(best["params"])}
+    return {**packaged_entry(tuning["algo"], arm["env"]), **overrides_of(best["params"])}
 
 
 def markdown(results: dict[str, list[dict[str, Any]]], tuning: dict[str, Any]) -> str:
@@ -292,11 +286,7 @@ def run_tuning(tuning: dict[str, Any], address: str | None = None, workers: int 
     results: dict[str, list[dict[str, Any]]] = recorded.get("results", {})
     if not pending:
         return tuned_path
-    if address:
-        check_reachable(address)
-        ray.init(address=address, log_to_driver=False)
-    else:
-        ray.init(address="local", num_cpus=workers, include_dashboard=False, log_to_driver=False)
+    start_ray(address, workers)
     try:
         for arm in pending:
             trials = tune_arm(arm, tuning, workers)
