@@ -1,11 +1,13 @@
 """The hopper env: ground randomisation, truncation, reward terms."""
 
 import numpy as np
+import pybullet as p
 import pytest
 from conftest import rollout
 
 from sb3_vic.envs import HopperEnv
-from sb3_vic.envs.hopper import BODY_WEIGHT, STRETCHED_HEIGHT, height_kernel
+from sb3_vic.envs.hopper import (BODY_WEIGHT, FOOT_RADIUS, PASSIVE_KD, PASSIVE_KP, PASSIVE_POSTURE, SEGMENT_LENGTH,
+                                 STRETCHED_HEIGHT, height_kernel, passive_landing_curve)
 from sb3_vic.wrappers import FixedGainPD
 
 
@@ -112,10 +114,37 @@ def test_impact_above_limit_charges_the_whole_force_once_past_the_threshold():
     excess._read_state()
     excess._peak_force = 12.0 * BODY_WEIGHT
     assert excess._reward_terms()["impact"] == pytest.approx(-2.0)
-    with pytest.raises(ValueError, match="impact_shape must be one of 'excess', 'above_limit', got 'kF'"):
+    with pytest.raises(ValueError, match="impact_shape must be one of 'excess', 'above_limit', 'over_passive', got 'kF'"):
         HopperEnv(impact_shape="kF")
     with pytest.raises(ValueError, match="height_reward must be one of 'per_step', 'new_max', got 'max'"):
         HopperEnv(height_reward="max")
+
+
+def test_impact_over_passive_charges_only_the_force_above_a_passive_leg_falling_as_far():
+    env = FixedGainPD(HopperEnv(impact_shape="over_passive", randomize_ground=False), kp=5.0)
+    _, _, infos = rollout(env, random_actions(125, seed=4))
+    falls, peaks = passive_landing_curve()
+    apex, reference, charged = None, peaks[0], 0
+    for info in infos:  # the definition, replayed from the infos
+        h, force_bw = info["base_height"], info["contact_force"] / BODY_WEIGHT
+        if not info["in_contact"] and info["contact_force"] == 0.0:
+            apex = h if apex is None else max(apex, h)
+        elif apex is not None:
+            reference, apex = float(np.interp(apex - h, falls, peaks)), None
+        assert info["reward_terms"]["impact"] == pytest.approx(-max(0.0, force_bw - reference))
+        charged += info["reward_terms"]["impact"] < 0
+    assert charged > 0  # random commands land harder than a passive leg
+    # the passive leg itself, dropped 20 cm, lands (almost) free of charge
+    passive = HopperEnv(impact_shape="over_passive", randomize_ground=False, decimation=1)
+    passive.reset(seed=0)
+    hip, knee = PASSIVE_POSTURE
+    leg = SEGMENT_LENGTH * (np.cos(hip) + np.cos(hip + knee)) + FOOT_RADIUS
+    for joint, value in ((passive._slider, leg + 0.2), (passive.joint_ids[0], hip), (passive.joint_ids[1], knee)):
+        p.resetJointState(passive.robot, joint, value, 0.0, physicsClientId=passive._client)
+    hold = {"q_des": np.array(PASSIVE_POSTURE), "kp": np.full(2, PASSIVE_KP), "kd": np.full(2, PASSIVE_KD),
+            "tau_ff": np.zeros(2)}
+    worst = min(passive.step(hold)[4]["reward_terms"]["impact"] for _ in range(600))
+    assert -0.05 * np.interp(0.2, falls, peaks) < worst <= 0.0
 
 
 @pytest.mark.parametrize("kwargs", [{"decimation": 0}, {"decimation": 2.5}, {"tau_max": -1.0},

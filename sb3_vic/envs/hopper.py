@@ -31,7 +31,7 @@ DROP_HEIGHTS = (0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5)
 #: below and above the stretched height, and its curvature (after the authors' environment code)
 KERNEL_TOP, KERNEL_GROUND, KERNEL_AIR, KERNEL_CURVE = STRETCHED_HEIGHT + 0.5, (0.0, 0.2), (0.75, 4.0), 5.0
 HEIGHT_REWARDS = ("per_step", "new_max")
-IMPACT_SHAPES = ("excess", "above_limit")
+IMPACT_SHAPES = ("excess", "above_limit", "over_passive")
 
 
 def height_kernel(h: float) -> float:
@@ -66,6 +66,10 @@ class HopperEnv(ImpedanceEnv):
       ``impact_shape="excess"`` (default), ``F`` the peak robot-ground normal force over the
       env step (N) in body weights; with ``"above_limit"`` (the authors' code),
       ``-impact_weight * F / (m g)`` when above ``impact_threshold``, the threshold not subtracted;
+      with ``"over_passive"``, ``-impact_weight * max(0, F / (m g) - F_passive(fall))``: only what a
+      landing exceeds over a passive leg falling as far (:func:`passive_landing_curve`, the
+      ``landing_ratio`` metric's reference; ``fall`` the base's drop from the last flight's apex
+      to touchdown, m; ``impact_threshold`` unused);
     - ``smoothness``: ``-smoothness_weight * ||tau_t - tau_{t-1}||^2`` on the mean torque
       of consecutive env steps (Nm);
     - optional, where their weight is > 0 (off by default), as in the authors' environment code:
@@ -87,7 +91,7 @@ class HopperEnv(ImpedanceEnv):
         ground_range: ``(low, high)`` ground heights, m.
         ground_change_interval: ``(low, high)`` seconds between ground changes.
         height_reward: ``"per_step"`` or ``"new_max"`` (above).
-        impact_shape: ``"excess"`` or ``"above_limit"`` (above).
+        impact_shape: ``"excess"``, ``"above_limit"`` or ``"over_passive"`` (above).
         divergence_velocity: joint speed (rad/s) taken as a diverged simulation (truncates).
         actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`); None: ideal.
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
@@ -104,8 +108,10 @@ class HopperEnv(ImpedanceEnv):
     joint_names = ("hip", "knee")
     damping_ratio = 0.1 / np.sqrt(5.0)  # the ODRI leg's default gains, kp 5 Nm/rad and kd 0.1 Nm s/rad
     nominal_posture = (0.6, -1.2)  # rad: the bent stance the resets start around
+    #: tracking weight k 0.1: at k = 1 none of 3 seeds learned to hop in 60k steps, at 0.1 all did
+    #: (docs/REPRODUCTION.md, "reality gap")
     control_defaults = {"Torque": {}, "FixedGain": {"kp": 5.0}, "VariableGain": {"kp_range": (0.5, 10.0)},
-                        "Tracking": {"k": 1.0}}
+                        "Tracking": {"k": 0.1}}
     #: 1 ms physics steps; friction of about 2 % of the 2.5 Nm motors (no measured figures exist for the leg)
     reality_gaps = {
         "delay 1 ms": {"actuator": {"delay": 1}}, "delay 4 ms": {"actuator": {"delay": 4}},
@@ -157,6 +163,7 @@ class HopperEnv(ImpedanceEnv):
             if value not in allowed:
                 raise ValueError(f"{name} must be one of {', '.join(map(repr, allowed))}, got {value!r}")
         self.height_reward, self.impact_shape = height_reward, impact_shape
+        self._passive_curve = passive_landing_curve() if impact_shape == "over_passive" else None
         super().__init__(
             q_low=np.array([-1.2, -2.4]),
             q_high=np.array([1.2, 2.4]),
@@ -226,6 +233,9 @@ class HopperEnv(ImpedanceEnv):
         self._tau_mean_prev = [0.0, 0.0]
         self._previous_command: dict[str, np.ndarray] | None = None
         self._highest_kernel: float | None = None
+        self._flight_apex: float | None = None  # m over the ground, while in flight
+        # body weights, the passive leg's peak for this stance's fall (before any flight: a fall of 0)
+        self._passive_peak = 0.0 if self._passive_curve is None else float(self._passive_curve[1][0])
 
     # --- per step -----------------------------------------------------------------------
     def foot_clearance(self) -> float:
@@ -278,8 +288,10 @@ class HopperEnv(ImpedanceEnv):
         force_bw = self._peak_force / BODY_WEIGHT
         if self.impact_shape == "excess":
             impact = max(0.0, force_bw - self.impact_threshold)
-        else:
+        elif self.impact_shape == "above_limit":
             impact = force_bw if force_bw > self.impact_threshold else 0.0
+        else:
+            impact = max(0.0, force_bw - self._passive_reference(h))
         if self.height_reward == "per_step":
             height, flight_bonus = h, max(0.0, h - STRETCHED_HEIGHT)
         else:
@@ -300,6 +312,17 @@ class HopperEnv(ImpedanceEnv):
                 terms[term] = -w[term] * delta
         self._previous_command = command
         return terms
+
+    def _passive_reference(self, h: float) -> float:
+        """The passive leg's peak (body weights) for the fall that ended in this step's stance, from
+        the last flight's apex to the base height ``h`` at touchdown (m); tracks the flight."""
+        if not self._in_contact and self._peak_force == 0.0:
+            self._flight_apex = h if self._flight_apex is None else max(self._flight_apex, h)
+        elif self._flight_apex is not None:  # touchdown
+            falls, peaks = self._passive_curve
+            self._passive_peak = float(np.interp(self._flight_apex - h, falls, peaks))
+            self._flight_apex = None
+        return self._passive_peak
 
     def _step_info(self) -> dict[str, Any]:
         return {"ground_height": self.ground_height, "base_height": self._base[0] - self.ground_height,
