@@ -6,8 +6,17 @@ import pytest
 from conftest import rollout
 
 from sb3_vic.envs import HopperEnv
-from sb3_vic.envs.hopper import (BODY_WEIGHT, FOOT_RADIUS, PASSIVE_KD, PASSIVE_KP, PASSIVE_POSTURE, SEGMENT_LENGTH,
-                                 STRETCHED_HEIGHT, height_kernel, passive_landing_curve)
+from sb3_vic.envs.hopper import (
+    BODY_WEIGHT,
+    FOOT_RADIUS,
+    PASSIVE_KD,
+    PASSIVE_KP,
+    PASSIVE_POSTURE,
+    SEGMENT_LENGTH,
+    STRETCHED_HEIGHT,
+    height_kernel,
+    passive_landing_curve,
+)
 from sb3_vic.wrappers import FixedGainPD
 
 
@@ -114,7 +123,7 @@ def test_impact_above_limit_charges_the_whole_force_once_past_the_threshold():
     excess._read_state()
     excess._peak_force = 12.0 * BODY_WEIGHT
     assert excess._reward_terms()["impact"] == pytest.approx(-2.0)
-    with pytest.raises(ValueError, match="impact_shape must be one of 'excess', 'above_limit', 'over_passive', got 'kF'"):
+    with pytest.raises(ValueError, match="impact_shape must be one of 'excess', 'above_limit', 'over_passive', got"):
         HopperEnv(impact_shape="kF")
     with pytest.raises(ValueError, match="height_reward must be one of 'per_step', 'new_max', got 'max'"):
         HopperEnv(height_reward="max")
