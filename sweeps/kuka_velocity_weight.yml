@@ -3,9 +3,10 @@
 # scripted controller (half the commanded pace) about 0.37: the still policy's return (430 of 750
 # at 190k, docs/ARM_TASK.md) is within 10 % of the scripted controller's. A velocity weight of 5 (the
 # other terms 1) makes the commanded pace worth 5 and standing still 0.68.
-# KukaCircleHeight, variable gains, relative map, kernel reward, the packaged TD3 entry, seed 0, 150k.
+# KukaCircleHeight, variable gains, relative map, kernel reward, seed 0, 150k; SAC (packaged entry), which
+# moved more than TD3 under the same reward (sweeps/results/kuka_learners), so that one pilot tests both.
 out: sweeps/results/kuka_velocity_weight
-algo: td3
+algo: sac
 n_timesteps: 150000
 seeds: [0]
 eval_freq: 10000
