@@ -3,6 +3,8 @@
 # The default ("excess": force above 10 body weights) is sweeps/results/hopper_smoothness's first arm,
 # same code and seeds. Here: the authors' shape ("above_limit": the whole force once above 10 body
 # weights) and "over_passive" (the force above a passive leg's peak for the same fall).
+# Rule, written before the results: the default becomes the shape with the lowest median landing ratio
+# among those whose seeds hop (solved) about as often as the default's; ties keep the default.
 out: sweeps/results/hopper_impact
 algo: td3
 n_timesteps: 60000
