@@ -4,7 +4,8 @@
 # ||dq_des||^2 (rad^2 per step, about 1.3 today) and ||dKp||^2 ((Nm/rad)^2 per step, about 30 today)
 # so that chatter at today's level would cost about 0.1-0.2 (low) and 0.6-0.7 (high) per step, against
 # a height reward of about 0.5 per step.
-# Rule, written before the results: the default becomes the lowest level whose median gain chatter is
+# Rule, written when 5 of the 9 trials had finished (none of the high level): the default becomes the
+# lowest level whose median gain chatter is
 # below 0.2 (Kp moving by less than a fifth of its mean per step) while its seeds still hop (solved)
 # about as often as without the terms; if no level does both, the terms stay off.
 out: sweeps/results/hopper_smoothness
