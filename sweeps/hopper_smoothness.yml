@@ -20,3 +20,6 @@ arms:
     env_kwargs: {target_smoothness_weight: 0.1, gain_smoothness_weight: 0.003}
   - env: sb3_vic/Hopper-VariableGain-v0
     env_kwargs: {target_smoothness_weight: 0.5, gain_smoothness_weight: 0.02}
+  # added after the high level's first seed stopped hopping: a middle level
+  - env: sb3_vic/Hopper-VariableGain-v0
+    env_kwargs: {target_smoothness_weight: 0.25, gain_smoothness_weight: 0.008}

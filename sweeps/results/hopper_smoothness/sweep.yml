@@ -17,3 +17,7 @@ arms:
   env_kwargs:
     target_smoothness_weight: 0.5
     gain_smoothness_weight: 0.02
+- env: sb3_vic/Hopper-VariableGain-v0
+  env_kwargs:
+    target_smoothness_weight: 0.25
+    gain_smoothness_weight: 0.008
