@@ -156,6 +156,9 @@ def load_run(run_dir: Path, model_name: str) -> tuple[dict[str, Any], Any, gym.E
 def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy:
     """The exportable module of ``model`` on ``env`` (its parametrisation's map) with ``stats`` (VecNormalize)."""
     control = unwrap_wrapper(env, ImpedanceAction)
+    if control.action_filter < 1.0:
+        raise ConfigError(f"this run filters its actions (action_filter={control.action_filter}): the exported "
+                          "model maps (obs, q) alone and has no filter state; export runs with action_filter 1")
     if stats is None:
         return ImpedancePolicy(DeterministicActor(model), control).eval()
     return ImpedancePolicy(DeterministicActor(model), control, stats.obs_rms.mean, stats.obs_rms.var,

@@ -23,3 +23,7 @@ arms:
   # added after the high level's first seed stopped hopping: a middle level
   - env: sb3_vic/Hopper-VariableGain-v0
     env_kwargs: {target_smoothness_weight: 0.25, gain_smoothness_weight: 0.008}
+  # added with the high level's results (no seed hops): a first-order low-pass on the action instead of a
+  # penalty (alpha 0.3: a time constant of about 2.3 env steps, 37 ms), no smoothness terms
+  - env: sb3_vic/Hopper-VariableGain-v0
+    env_kwargs: {action_filter: 0.3}

@@ -100,4 +100,7 @@ def test_export_bad_input_is_one_line_and_writes_nothing(tmp_path, capsys):
     (mismatched / "config.yml").write_text(yaml.safe_dump({**config, "env_id": "sb3_vic/Walker-Torque-v0"}))
     with pytest.raises(SystemExit, match="unknown env id 'sb3_vic/Walker-Torque-v0'"):
         export_main([str(mismatched)])
+    (mismatched / "config.yml").write_text(yaml.safe_dump({**config, "env_kwargs": {"action_filter": 0.5}}))
+    with pytest.raises(SystemExit, match=r"filters its actions \(action_filter=0.5\): the exported model maps"):
+        export_main([str(mismatched)])
     assert not (mismatched / "export").exists() and not (empty / "export").exists()

@@ -106,3 +106,27 @@ def test_bad_actions_raise_value_error(hopper, action, match):
     env = FixedGainPD(hopper, kp=5.0)
     with pytest.raises(ValueError, match=match):
         env.step(action)
+
+
+@pytest.mark.parametrize("make", [lambda env, f: TorqueControl(env, action_filter=f),
+                                  lambda env, f: FixedGainPD(env, kp=5.0, action_filter=f),
+                                  lambda env, f: VariableGainPD(env, kp_range=(0.5, 10.0), action_filter=f)])
+def test_action_filter_is_a_first_order_low_pass_restarted_each_episode(make):
+    filtered, plain = make(HopperEnv(), 0.25), make(HopperEnv(), 1.0)
+    actions = np.random.default_rng(0).uniform(-1, 1, (20, filtered.action_space.shape[0]))
+    for env in (filtered, plain):
+        env.reset(seed=0)
+    state = None
+    for a in actions:  # the definition: a_f = a_f_prev + alpha (a - a_f_prev), the first action as is
+        state = a if state is None else state + 0.25 * (a - state)
+        filtered.step(a)
+        expected = plain.action(state)
+        sent = filtered.unwrapped._command  # the command held, as the law sees it
+        for key, value in expected.items():
+            np.testing.assert_allclose(sent[key], value, rtol=1e-12, atol=1e-12)
+    filtered.reset(seed=1)  # a new episode starts the filter afresh
+    filtered.step(actions[0])
+    np.testing.assert_allclose(filtered.filtered_action, actions[0])
+    for bad in (0.0, 1.5, -0.1, True, "half"):
+        with pytest.raises(ValueError, match=r"action_filter is the low-pass's alpha, in \(0, 1\]"):
+            make(HopperEnv(), bad)

@@ -19,6 +19,11 @@ joint-position actions do:
   measured positions at reset; clipped to the joint limits): the action moves the target, so
   ``a = 0`` holds it and the stiffness pulls the arm back to a trajectory, as the paper's
   impedance means. The map keeps that target as state.
+
+Every parametrisation takes ``action_filter`` (alpha in ``(0, 1]``, default 1: off): a first-order
+low-pass on the action before it is mapped, ``a_f = a_f_prev + alpha * (a - a_f_prev)`` per env step
+(the first action of an episode passes as is), as real-robot impedance controllers filter their
+commands. On the log-scaled stiffness it filters the exponent. The filter's state is not observed.
 """
 
 from __future__ import annotations
@@ -42,7 +47,7 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
 
     has_position_targets: ClassVar[bool]
 
-    def __init__(self, env: gym.Env, joints_per_action: int) -> None:
+    def __init__(self, env: gym.Env, joints_per_action: int, action_filter: float = 1.0) -> None:
         space = env.action_space
         if not (isinstance(space, spaces.Dict) and set(space.spaces) == COMMAND_KEY_SET):
             raise TypeError(f"{type(self).__name__} wraps an env whose action space is the impedance command "
@@ -55,6 +60,15 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         self.n_joints = self.q_low.shape[0]
         self._zeros = np.zeros(self.n_joints)  # the env copies the command: safe to share
         self.action_space = spaces.Box(-1.0, 1.0, (joints_per_action * self.n_joints,), dtype=np.float32)
+        if not (isinstance(action_filter, (int, float)) and not isinstance(action_filter, bool)
+                and 0.0 < action_filter <= 1.0):
+            raise ValueError(f"action_filter is the low-pass's alpha, in (0, 1] (1: no filter), got {action_filter!r}")
+        self.action_filter = float(action_filter)
+        self.filtered_action: np.ndarray | None = None  # the filter's state, None at an episode's start
+
+    def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
+        self.filtered_action = None
+        return super().reset(**kwargs)
 
     def action(self, action: np.ndarray) -> dict[str, np.ndarray]:
         try:
@@ -67,7 +81,11 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
                              f"got shape {a.shape}")
         if not np.isfinite(a).all():
             raise ValueError(f"{type(self).__name__} got a non-finite action {a}; actions must be finite in [-1, 1]")
-        return self.command(np.clip(a, -1.0, 1.0))
+        a = np.clip(a, -1.0, 1.0)
+        if self.action_filter < 1.0 and self.filtered_action is not None:
+            a = self.filtered_action + self.action_filter * (a - self.filtered_action)
+        self.filtered_action = a
+        return self.command(a)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         """The command for a finite action ``a`` in ``[-1, 1]``, shape ``(action_dim,)``: each
@@ -87,9 +105,9 @@ class TorqueControl(ImpedanceAction):
 
     has_position_targets = False
 
-    def __init__(self, env: gym.Env) -> None:
-        gym.utils.RecordConstructorArgs.__init__(self)
-        super().__init__(env, joints_per_action=1)
+    def __init__(self, env: gym.Env, action_filter: float = 1.0) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, action_filter=action_filter)
+        super().__init__(env, joints_per_action=1, action_filter=action_filter)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         zeros = self._zeros
@@ -109,8 +127,9 @@ class PositionTargets(ImpedanceAction):
 
     has_position_targets = True
 
-    def __init__(self, env: gym.Env, joints_per_action: int, target_map: str, target_span: Any) -> None:
-        super().__init__(env, joints_per_action)
+    def __init__(self, env: gym.Env, joints_per_action: int, target_map: str, target_span: Any,
+                 action_filter: float = 1.0) -> None:
+        super().__init__(env, joints_per_action, action_filter)
         if target_map not in TARGET_MAPS:
             raise ValueError(f"target_map must be one of {', '.join(map(repr, TARGET_MAPS))}, got {target_map!r}")
         self.target_map = target_map
@@ -133,9 +152,8 @@ class PositionTargets(ImpedanceAction):
             self.target_center = nominal
 
     def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
-        obs, info = super().reset(**kwargs)
         self.last_target = None  # the incremental map starts from the measured positions
-        return obs, info
+        return super().reset(**kwargs)
 
     def joint_targets(self, a: np.ndarray) -> np.ndarray:
         """Desired joint positions (rad) for target actions ``a`` in ``[-1, 1]^n`` in the current state."""
@@ -168,6 +186,7 @@ class FixedGainPD(PositionTargets):
         kd: damping, Nm s/rad, scalar or per joint, >= 0; default ``damping_ratio * sqrt(kp)``
             with the robot's ``damping_ratio``.
         target_map, target_span: see :class:`PositionTargets`.
+        action_filter: the action low-pass's alpha (module docstring).
 
     Example:
         >>> from sb3_vic.envs import HopperEnv
@@ -177,9 +196,11 @@ class FixedGainPD(PositionTargets):
     """
 
     def __init__(self, env: gym.Env, kp: float | np.ndarray, kd: float | np.ndarray | None = None,
-                 target_map: str = "range", target_span: float | np.ndarray | None = None) -> None:
-        gym.utils.RecordConstructorArgs.__init__(self, kp=kp, kd=kd, target_map=target_map, target_span=target_span)
-        super().__init__(env, 1, target_map, target_span)
+                 target_map: str = "range", target_span: float | np.ndarray | None = None,
+                 action_filter: float = 1.0) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, kp=kp, kd=kd, target_map=target_map, target_span=target_span,
+                                                 action_filter=action_filter)
+        super().__init__(env, 1, target_map, target_span, action_filter)
         n = self.n_joints
         self.kp = per_joint("kp", kp, n, positive=True)
         if kd is None:
@@ -204,6 +225,7 @@ class VariableGainPD(PositionTargets):
             ``damping_ratio``.
         scale: ``"log"`` (default) or ``"linear"``.
         target_map, target_span: see :class:`PositionTargets`.
+        action_filter: the action low-pass's alpha (module docstring).
 
     Example:
         >>> from sb3_vic.envs import HopperEnv
@@ -220,10 +242,12 @@ class VariableGainPD(PositionTargets):
         scale: str = "log",
         target_map: str = "range",
         target_span: float | np.ndarray | None = None,
+        action_filter: float = 1.0,
     ) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, kp_range=kp_range, damping=damping, scale=scale,
-                                                 target_map=target_map, target_span=target_span)
-        super().__init__(env, 2, target_map, target_span)
+                                                 target_map=target_map, target_span=target_span,
+                                                 action_filter=action_filter)
+        super().__init__(env, 2, target_map, target_span, action_filter)
         n = self.n_joints
         try:
             low, high = kp_range
