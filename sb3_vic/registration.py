@@ -133,6 +133,18 @@ def resolve_env_id(name: str) -> str:
     raise ConfigError(f"unknown env id {name!r}{hint}")
 
 
+def id_defaults(id_: str) -> dict[str, Any]:
+    """Every kwarg of a registered id that has a default, with its value now: the constructor
+    defaults of its env class, parametrisation and tracking reward (``render_mode`` aside),
+    overridden by the id's registered kwargs. Runs record them, so that a saved run rebuilds the
+    env it ran with after any package default changes."""
+    task, control, tracking = variant_of(id_)
+    classes = [TASKS[task].env_class, CONTROLS[control], *([TrajectoryTrackingReward] if tracking else [])]
+    defaults = {name: param.default for cls in classes for name, param in _parameters(cls).items()
+                if param.default is not inspect.Parameter.empty and name != "render_mode"}
+    return {**defaults, **gym.spec(id_).kwargs}
+
+
 def robot_class(id_: str) -> type[ImpedanceEnv]:
     """The robot class behind a registered id."""
     return TASKS[variant_of(id_)[0]].env_class

@@ -18,7 +18,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import gymnasium as gym
 import numpy as np
 import torch
 from stable_baselines3.common.base_class import BaseAlgorithm
@@ -35,7 +34,7 @@ from sb3_vic.algos import algo_class
 from sb3_vic.callbacks import ImpedanceFigureCallback, ImpedanceLoggerCallback
 from sb3_vic.config import ConfigError, entry_for, load_config, packaged_config, parse_value
 from sb3_vic.policies import MlpPolicy
-from sb3_vic.registration import resolve_env_id
+from sb3_vic.registration import id_defaults, resolve_env_id
 
 NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
 #: rl_zoo3 keys that name Python objects to import (wrappers, callbacks) or stack frames
@@ -72,8 +71,9 @@ def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = No
     """The config :func:`train` runs: the id's entry of ``conf_file`` (default: the packaged
     zoo config) with ``overrides``; raises ConfigError on an unknown algo, backend or id.
 
-    It records ``env_kwargs`` (those given) and ``env_defaults`` (the id's registered defaults at
-    this time), so that a run says what it ran with even after a default changes."""
+    It records ``env_kwargs`` (those given) and ``env_defaults`` (every default of the id at this
+    time, :func:`~sb3_vic.registration.id_defaults`), so that a run says what it ran with even
+    after a default changes."""
     algo_class(algo, backend)  # known, and SBX installed?
     env_id = resolve_env_id(env)
     path = Path(conf_file) if conf_file else packaged_config(algo)
@@ -82,7 +82,7 @@ def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = No
     if isinstance(n_timesteps, bool) or not isinstance(n_timesteps, (int, float)) or n_timesteps < 1:
         raise ConfigError(f"n_timesteps must be a positive number, got {n_timesteps!r}")
     return {"algo": algo, "backend": backend, "env_id": env_id, "seed": seed, "conf_file": str(path),
-            "env_kwargs": dict(env_kwargs or {}), "env_defaults": dict(gym.spec(env_id).kwargs),
+            "env_kwargs": dict(env_kwargs or {}), "env_defaults": id_defaults(env_id),
             "hyperparams": hyperparams, "sb3_vic_version": sb3_vic.__version__}
 
 

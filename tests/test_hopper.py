@@ -112,13 +112,14 @@ def test_new_max_height_reward_pays_only_new_maxima_and_sums_to_the_kernel_of_th
 
 
 def test_impact_above_limit_charges_the_whole_force_once_past_the_threshold():
+    assert HopperEnv().impact_shape == "above_limit"  # the default
     env = HopperEnv(impact_shape="above_limit", impact_threshold=10.0)
     env.reset(seed=0)
     env._read_state()
     for force_bw, expected in ((9.0, 0.0), (12.0, -12.0)):
         env._peak_force = force_bw * BODY_WEIGHT
         assert env._reward_terms()["impact"] == pytest.approx(expected)
-    excess = HopperEnv(impact_threshold=10.0)
+    excess = HopperEnv(impact_shape="excess", impact_threshold=10.0)
     excess.reset(seed=0)
     excess._read_state()
     excess._peak_force = 12.0 * BODY_WEIGHT

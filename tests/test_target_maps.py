@@ -154,3 +154,22 @@ def test_a_saved_run_keeps_the_defaults_it_recorded_when_a_package_default_chang
     (run / "config.yml").write_text(yaml.safe_dump(saved))
     _, _, kwargs, _ = load_policy(run / "final_model.zip", None, {})
     assert kwargs["target_map"] == "range"
+
+
+def test_runs_record_every_constructor_default_of_their_id():
+    """Not only an id's registered kwargs: the env class's, the parametrisation's and the tracking
+    reward's own defaults are recorded, so that a changed default of any of them is seen."""
+    import gymnasium as gym
+
+    from sb3_vic.registration import id_defaults
+    from sb3_vic.runs import env_kwargs_of
+    from sb3_vic.training import run_config
+
+    defaults = run_config("td3", "Hopper-VariableGain-Tracking-v0", seed=0)["env_defaults"]
+    assert defaults == id_defaults("sb3_vic/Hopper-VariableGain-Tracking-v0")
+    assert {"impact_shape", "height_reward", "action_filter", "target_map", "k", "kp_range"} <= defaults.keys()
+    assert "render_mode" not in defaults
+    older = {"env_defaults": {**defaults, "impact_shape": "excess"}, "env_kwargs": {}}  # recorded under another default
+    env = gym.make("sb3_vic/Hopper-VariableGain-Tracking-v0", **env_kwargs_of(older))
+    assert env.unwrapped.impact_shape == "excess"
+    env.close()

@@ -62,11 +62,11 @@ class HopperEnv(ImpedanceEnv):
     - ``flight_bonus``: ``flight_weight * max(0, h - 0.345)``; only reachable in flight,
       since 0.345 m is the hip height with the leg fully stretched (0 under ``"new_max"``,
       whose kernel already jumps at that height);
-    - ``impact``: ``-impact_weight * max(0, F / (m g) - impact_threshold)`` with
-      ``impact_shape="excess"`` (default), ``F`` the peak robot-ground normal force over the
-      env step (N) in body weights; with ``"above_limit"`` (the authors' code),
-      ``-impact_weight * F / (m g)`` when above ``impact_threshold``, the threshold not subtracted;
-      with ``"over_passive"``, ``-impact_weight * max(0, F / (m g) - F_passive(fall))``: only what a
+    - ``impact``, ``F`` the peak robot-ground normal force over the env step (N): with
+      ``impact_shape="above_limit"`` (default, the authors' code), ``-impact_weight * F / (m g)``
+      when above ``impact_threshold`` body weights, the threshold not subtracted; with
+      ``"excess"``, ``-impact_weight * max(0, F / (m g) - impact_threshold)``; with
+      ``"over_passive"``, ``-impact_weight * max(0, F / (m g) - F_passive(fall))``: only what a
       landing exceeds over a passive leg falling as far (:func:`passive_landing_curve`, the
       ``landing_ratio`` metric's reference; ``fall`` the base's drop from the last flight's apex
       to touchdown, m; ``impact_threshold`` unused);
@@ -91,7 +91,8 @@ class HopperEnv(ImpedanceEnv):
         ground_range: ``(low, high)`` ground heights, m.
         ground_change_interval: ``(low, high)`` seconds between ground changes.
         height_reward: ``"per_step"`` or ``"new_max"`` (above).
-        impact_shape: ``"excess"``, ``"above_limit"`` or ``"over_passive"`` (above).
+        impact_shape: ``"above_limit"``, ``"excess"`` or ``"over_passive"`` (above; the default
+            chosen by the lowest landing ratio of three, docs/REPRODUCTION.md).
         divergence_velocity: joint speed (rad/s) taken as a diverged simulation (truncates).
         actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`); None: ideal.
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
@@ -142,7 +143,7 @@ class HopperEnv(ImpedanceEnv):
         target_smoothness_weight: float = 0.0,
         gain_smoothness_weight: float = 0.0,
         height_reward: str = "per_step",
-        impact_shape: str = "excess",
+        impact_shape: str = "above_limit",
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
         render_mode: str | None = None,

@@ -21,3 +21,6 @@ arms:
   env_kwargs:
     target_smoothness_weight: 0.25
     gain_smoothness_weight: 0.008
+- env: sb3_vic/Hopper-VariableGain-v0
+  env_kwargs:
+    action_filter: 0.3
