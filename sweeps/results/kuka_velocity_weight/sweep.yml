@@ -1,0 +1,12 @@
+out: sweeps/results/kuka_velocity_weight
+algo: sac
+n_timesteps: 150000
+seeds:
+- 0
+eval_freq: 10000
+eval_episodes: 5
+arms:
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs:
+    reward: kernel
+    velocity_weight: 5.0
