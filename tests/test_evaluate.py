@@ -71,7 +71,8 @@ def test_hopper_files_metrics_and_video(runs, tmp_path):
     assert metrics["mean"]["return"] == pytest.approx(np.mean([e["return"] for e in metrics["episodes"]]))
 
     with Image.open(out / "video.gif") as gif:
-        assert sum(1 for _ in ImageSequence.Iterator(gif)) == len(rewards) == 62  # 1 s at 62.5 Hz
+        # one 20 ms frame per env step, 1 s at 62.5 Hz; Pillow merges identical frames, adding their durations
+        assert sum(frame.info["duration"] for frame in ImageSequence.Iterator(gif)) == 20 * len(rewards) == 20 * 62
         assert gif.size == (320, 240)
 
 
