@@ -15,17 +15,19 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
 from pathlib import Path
 
 import numpy as np
 
+from sb3_vic.report import load_trials
 
-def first_solved(run_dir: Path) -> tuple[int | None, float | None, int]:
-    """(env steps, seconds) of a run's first solved evaluation, (None, None) if none; and its last step."""
+
+def first_solved(run_dir: Path, steps: list[int]) -> tuple[int | None, float | None, int]:
+    """(env steps, seconds) of a run's first solved evaluation, (None, None) if none; and its last
+    step. ``steps`` are its evaluations' env steps (the k-th ``eval_metrics`` row of
+    ``progress.csv`` belongs to the k-th of them)."""
     rows = list(csv.DictReader(open(run_dir / "progress.csv")))
     evals = [row for row in rows if row.get("eval_metrics/solved")]
-    steps = np.load(run_dir / "evaluations.npz")["timesteps"][:len(evals)].tolist()
     trained = [(int(float(r["time/total_timesteps"])), float(r["time/time_elapsed"])) for r in rows
                if r.get("time/total_timesteps") and r.get("time/time_elapsed")]
     last = trained[-1][0] if trained else 0
@@ -41,15 +43,16 @@ def main() -> None:
     parser.add_argument("sweep_dir", type=Path)
     args = parser.parse_args()
     arms: dict[str, list[tuple[int | None, float | None, int]]] = {}
-    for result in sorted((args.sweep_dir / "trials").glob("*/result.json")):
-        record = json.loads(result.read_text())
-        if record.get("status") != "done":
-            continue
-        found = first_solved(result.parent / record["run_dir"])
-        arms.setdefault(record["arm"], []).append(found)
-        steps, seconds, last = found
-        print(f"{record['arm']} seed {record['seed']}: " + (f"solved after {steps} steps, {seconds:.0f} s"
-                                                          if steps else f"not solved in {last} steps"))
+    for arm, trials in load_trials(args.sweep_dir).items():
+        for trial in trials:
+            if trial.get("status") != "done":
+                continue
+            run_dir = args.sweep_dir / "trials" / trial["trial"] / trial["run_dir"]
+            found = first_solved(run_dir, trial["timesteps"].tolist())
+            arms.setdefault(arm, []).append(found)
+            steps, seconds, last = found
+            print(f"{arm} seed {trial['seed']}: " + (f"solved after {steps} steps, {seconds:.0f} s" if steps
+                                                     else f"not solved in {last} steps"))
     print("\n| arm | trials | solved | median steps to solve | median seconds to solve |\n|---|---|---|---|---|")
     for arm, runs in arms.items():
         solved = [r for r in runs if r[0] is not None]
