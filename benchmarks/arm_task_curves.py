@@ -10,25 +10,15 @@ of the current policy, the same seed each time): circle error (cm), circle progr
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 from pathlib import Path
 
-import numpy as np
-
 from sb3_vic.plots import plt
+from sb3_vic.runs import evaluation_metrics
 
-PANELS = (("eval_metrics/circle_error", "circle error (cm)", 100.0),
-          ("eval_metrics/circle_progress", "circle progress (1: commanded pace)", 1.0),
-          ("eval_metrics/force_error", "mean |force error| in contact (N)", 1.0))
-
-
-def curves(run_dir: Path) -> dict[str, tuple[list[int], list[float]]]:
-    """Per metric, the env steps and values of a run's evaluations (the k-th row of metrics in
-    ``progress.csv`` belongs to the k-th evaluation of ``evaluations.npz``; NaN where undefined)."""
-    rows = [row for row in csv.DictReader(open(run_dir / "progress.csv")) if row.get(PANELS[0][0])]
-    steps = np.load(run_dir / "evaluations.npz")["timesteps"][:len(rows)].tolist()
-    return {key: (steps, [float(r[key]) if r.get(key) else float("nan") for r in rows]) for key, _, _ in PANELS}
+PANELS = (("circle_error", "circle error (cm)", 100.0),
+          ("circle_progress", "circle progress (1: commanded pace)", 1.0),
+          ("force_error", "mean |force error| in contact (N)", 1.0))
 
 
 def main() -> None:
@@ -42,10 +32,11 @@ def main() -> None:
     colours = dict(zip(arms, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
     fig, axes = plt.subplots(1, len(PANELS), figsize=(5.0 * len(PANELS), 3.8))
     for trial in trials:
-        data = curves(trial["folder"] / trial["run_dir"])
+        evaluations = evaluation_metrics(trial["folder"] / trial["run_dir"])
+        steps = [step for step, _ in evaluations]
         for ax, (key, label, scale) in zip(axes, PANELS):
-            steps, values = data[key]
-            ax.plot(steps, [v * scale for v in values], color=colours[trial["arm"]], alpha=0.8,
+            values = [metrics.get(key, float("nan")) * scale for _, metrics in evaluations]
+            ax.plot(steps, values, color=colours[trial["arm"]], alpha=0.8,
                     label=f"{' '.join(trial['arm'].split(' ')[2:])} seed {trial['seed']}")
             ax.set_xlabel("env steps")
             ax.set_ylabel(label)

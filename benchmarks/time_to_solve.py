@@ -20,19 +20,17 @@ from pathlib import Path
 import numpy as np
 
 from sb3_vic.report import load_trials
+from sb3_vic.runs import evaluation_metrics
 
 
-def first_solved(run_dir: Path, steps: list[int]) -> tuple[int | None, float | None, int]:
-    """(env steps, seconds) of a run's first solved evaluation, (None, None) if none; and its last
-    step. ``steps`` are its evaluations' env steps (the k-th ``eval_metrics`` row of
-    ``progress.csv`` belongs to the k-th of them)."""
+def first_solved(run_dir: Path) -> tuple[int | None, float | None, int]:
+    """(env steps, seconds) of a run's first solved evaluation, (None, None) if none; and its last step."""
     rows = list(csv.DictReader(open(run_dir / "progress.csv")))
-    evals = [row for row in rows if row.get("eval_metrics/solved")]
     trained = [(int(float(r["time/total_timesteps"])), float(r["time/time_elapsed"])) for r in rows
                if r.get("time/total_timesteps") and r.get("time/time_elapsed")]
     last = trained[-1][0] if trained else 0
-    for step, row in zip(steps, evals):
-        if float(row["eval_metrics/solved"]) >= 1.0:
+    for step, metrics in evaluation_metrics(run_dir):
+        if metrics["solved"] >= 1.0:
             seconds = next((s for n, s in trained if n >= step), trained[-1][1] if trained else None)
             return int(step), seconds, last
     return None, None, last
@@ -48,7 +46,7 @@ def main() -> None:
             if trial.get("status") != "done":
                 continue
             run_dir = args.sweep_dir / "trials" / trial["trial"] / trial["run_dir"]
-            found = first_solved(run_dir, trial["timesteps"].tolist())
+            found = first_solved(run_dir)
             arms.setdefault(arm, []).append(found)
             steps, seconds, last = found
             print(f"{arm} seed {trial['seed']}: " + (f"solved after {steps} steps, {seconds:.0f} s" if steps

@@ -8,11 +8,13 @@ written first and exclusively: it claims the folder), the TensorBoard events, ``
 
 from __future__ import annotations
 
+import csv
 import os
 import shutil
 from pathlib import Path
 from typing import Any, Callable
 
+import numpy as np
 import yaml
 
 from sb3_vic.config import ConfigError, load_yaml
@@ -123,3 +125,15 @@ def drop_older_checkpoints(run_dir: Path, keep: Path) -> None:
     for folder in (run_dir / CHECKPOINT).glob("step_*"):
         if folder != keep:
             shutil.rmtree(folder, ignore_errors=True)
+
+
+def evaluation_metrics(run_dir: Path) -> list[tuple[int, dict[str, float]]]:
+    """Each periodic evaluation of a run: its env step (``evaluations.npz``) and the robot's metrics
+    of its figure episode (``eval_metrics/<name>`` rows of ``progress.csv``, keyed without the prefix;
+    NaN where a metric was undefined). The k-th metrics row belongs to the k-th evaluation."""
+    with open(run_dir / "progress.csv", newline="") as f:
+        rows = [row for row in csv.DictReader(f) if row.get("eval_metrics/solved")]
+    steps = np.load(run_dir / "evaluations.npz")["timesteps"]
+    return [(int(step), {key.removeprefix("eval_metrics/"): float(value) if value else float("nan")
+                         for key, value in row.items() if key.startswith("eval_metrics/")})
+            for step, row in zip(steps, rows)]

@@ -160,6 +160,19 @@ def test_kernel_reward_is_bounded_and_peaks_at_each_ideal():
         KukaCircleEnv(reward="kernel", distance_weight=-1.0)
 
 
+def test_velocity_in_contact_pays_the_velocity_term_only_on_the_table():
+    env = KukaCircleEnv(reward="kernel", velocity_in_contact=True, velocity_weight=3.0)
+    env.reset(seed=0)
+    cx, cy, radius = env.circle
+    configuration_at(env, np.array([cx, cy + radius, env.table_height + 0.02]))
+    env._read_state()
+    assert env._force == 0.0 and env._reward_terms()["velocity"] == 0.0  # in the air: nothing
+    env._force = 5.0
+    assert env._reward_terms()["velocity"] == pytest.approx(3.0 * np.exp(-2.0), rel=1e-3)  # on the table, at rest
+    with pytest.raises(ValueError, match="velocity_in_contact needs reward='kernel'"):
+        KukaCircleEnv(velocity_in_contact=True)
+
+
 def test_circle_progress_counts_the_commanded_turns_and_is_part_of_solved():
     scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
     metrics = KukaCircleEnv.episode_metrics(infos, 0.02)

@@ -13,7 +13,7 @@ from stable_baselines3 import DDPG, TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_vic.policies import MlpPolicy
-from sb3_vic.runs import RunFolderTaken
+from sb3_vic.runs import RunFolderTaken, evaluation_metrics
 from sb3_vic.train import main
 from sb3_vic.training import TrainOptions, run_config, train, with_fast_implementations
 
@@ -41,6 +41,9 @@ def test_short_training_writes_models_evaluations_config_and_tensorboard(tmp_pat
             "eval_metrics/solved", "eval_metrics/gain_chatter"} <= tags
     kp_values = [e.value for e in events.Scalars("impedance/kp_mean_0")]
     assert all(0.5 <= v <= 10.0 for v in kp_values)
+    evaluations = evaluation_metrics(run)  # each evaluation's step with the metrics logged for it
+    assert [step for step, _ in evaluations] == [200, 400]
+    assert [metrics["hops"] for _, metrics in evaluations] == [e.value for e in events.Scalars("eval_metrics/hops")]
 
 
 def test_runs_are_never_overwritten_and_models_load(tmp_path):

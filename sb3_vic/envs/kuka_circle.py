@@ -83,7 +83,8 @@ class KukaCircleEnv(ImpedanceEnv):
     the same share of it on any circle; in contact only, ``contact`` ``w / 2`` and ``force``
     ``w / 2 exp(-s |F - F*| / F*)`` with ``s`` 2 below the target and 0.2 above; ``orientation``
     and ``link_contact`` as in ``"linear"``. A weight left at None takes its shape's default
-    (``REWARD_WEIGHTS``).
+    (``REWARD_WEIGHTS``). ``velocity_in_contact`` (kernel shape only) pays the velocity term only while
+    the tool touches the table, so that circling in the air earns nothing (docs/ARM_TASK.md, section 6).
 
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
     (m, within 0.5-1.1, where the arm's random starts reach over the table), ``friction_range``
@@ -152,6 +153,7 @@ class KukaCircleEnv(ImpedanceEnv):
         contact_bonus: float | None = None,
         force_weight: float | None = None,
         link_contact_penalty: float | None = None,
+        velocity_in_contact: bool = False,
         max_joint_velocity: float | None = None,
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
@@ -178,7 +180,11 @@ class KukaCircleEnv(ImpedanceEnv):
         if reward == "kernel" and angular_velocity == 0:
             raise ValueError("reward='kernel' scales the velocity error by the desired speed, so it needs a "
                              "nonzero angular_velocity; use reward='linear' to hold the tool still")
+        if velocity_in_contact and reward != "kernel":
+            raise ValueError("velocity_in_contact needs reward='kernel': the linear shape's velocity term is a "
+                             "penalty, and paying it only in contact would reward leaving the table")
         self.reward = reward
+        self.velocity_in_contact = bool(velocity_in_contact)
         self.weights = dict(zip(given, w.values()))
         self.circle = CIRCLES[circle]
         self.target_force = float(target_force)
@@ -289,7 +295,8 @@ class KukaCircleEnv(ImpedanceEnv):
         if self.reward == "kernel":
             sharpness = 2.0 if relative_force_error < 0 else 0.2
             return {"distance": w["distance"] * math.exp(-distance / DISTANCE_SCALE),
-                    "velocity": w["velocity"] * math.exp(-2.0 * velocity_error / math.hypot(*v_des)),
+                    "velocity": w["velocity"] * math.exp(-2.0 * velocity_error / math.hypot(*v_des))
+                    * float(in_contact or not self.velocity_in_contact),
                     "contact": 0.5 * w["contact"] * float(in_contact),
                     "force": 0.5 * w["force"] * math.exp(-sharpness * abs(relative_force_error)) * float(in_contact),
                     **shared}
