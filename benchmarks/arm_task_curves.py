@@ -1,4 +1,4 @@
-"""Physical learning curves of an arm sweep: ``python benchmarks/arm_task_curves.py SWEEP_DIR OUT.png``.
+"""Physical learning curves of arm sweeps: ``python benchmarks/arm_task_curves.py SWEEP_DIR [SWEEP_DIR ...] OUT.png``.
 
 Returns of different reward shapes are on different scales, so arms of the arm task are compared
 on what the policy does. For each trial it plots the robot's metrics that the evaluation callback
@@ -23,11 +23,11 @@ PANELS = (("circle_error", "circle error (cm)", 100.0),
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("sweep_dir", type=Path)
+    parser.add_argument("sweep_dirs", type=Path, nargs="+")
     parser.add_argument("out", type=Path)
     args = parser.parse_args()
     trials = [json.loads(f.read_text()) | {"folder": f.parent}
-              for f in sorted((args.sweep_dir / "trials").glob("*/result.json"))]
+              for sweep_dir in args.sweep_dirs for f in sorted((sweep_dir / "trials").glob("*/result.json"))]
     arms = list(dict.fromkeys(t["arm"] for t in trials))
     colours = dict(zip(arms, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
     fig, axes = plt.subplots(1, len(PANELS), figsize=(5.0 * len(PANELS), 3.8))
@@ -37,13 +37,13 @@ def main() -> None:
         for ax, (key, label, scale) in zip(axes, PANELS):
             values = [metrics.get(key, float("nan")) * scale for _, metrics in evaluations]
             ax.plot(steps, values, color=colours[trial["arm"]], alpha=0.8,
-                    label=f"{' '.join(trial['arm'].split(' ')[2:])} seed {trial['seed']}")
+                    label=f"{' '.join(trial['arm'].split(' ')[:1] + trial['arm'].split(' ')[2:])} seed {trial['seed']}")
             ax.set_xlabel("env steps")
             ax.set_ylabel(label)
     axes[0].set_ylim(0, 10)
     axes[2].set_ylim(0, 10)
     axes[0].legend(fontsize=6)
-    fig.suptitle(f"{args.sweep_dir.name}: one evaluation episode of the current policy per point")
+    fig.suptitle(f"{', '.join(d.name for d in args.sweep_dirs)}: one evaluation episode of the current policy per point")
     fig.tight_layout()
     fig.savefig(args.out, dpi=90)
     print(f"wrote {args.out}")
