@@ -173,6 +173,16 @@ def test_velocity_in_contact_pays_the_velocity_term_only_on_the_table():
         KukaCircleEnv(velocity_in_contact=True)
 
 
+def test_force_sharpness_above_prices_pressing_too_hard():
+    env = KukaCircleEnv(reward="kernel", force_sharpness_above=2.0)
+    env.reset(seed=0)
+    env._read_state()
+    env._force = 10.0  # twice the target: as costly as half of it once the sharpness is the same
+    assert env._reward_terms()["force"] == pytest.approx(0.5 * np.exp(-2.0))
+    with pytest.raises(ValueError, match="force_sharpness_above must be a finite number >= 0"):
+        KukaCircleEnv(reward="kernel", force_sharpness_above=-1.0)
+
+
 def test_circle_progress_counts_the_commanded_turns_and_is_part_of_solved():
     scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
     metrics = KukaCircleEnv.episode_metrics(infos, 0.02)

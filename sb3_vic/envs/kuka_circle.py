@@ -81,7 +81,8 @@ class KukaCircleEnv(ImpedanceEnv):
     at its weight at the ideal: ``distance`` ``w exp(-d / DISTANCE_SCALE)`` (2 cm, the solved
     criterion's); ``velocity`` ``w exp(-2 ||v - v_des|| / ||v_des||)``, so standing still costs
     the same share of it on any circle; in contact only, ``contact`` ``w / 2`` and ``force``
-    ``w / 2 exp(-s |F - F*| / F*)`` with ``s`` 2 below the target and 0.2 above; ``orientation``
+    ``w / 2 exp(-s |F - F*| / F*)`` with ``s`` 2 below the target and ``force_sharpness_above``
+    (the authors' 0.2) above; ``orientation``
     and ``link_contact`` as in ``"linear"``. A weight left at None takes its shape's default
     (``REWARD_WEIGHTS``). ``velocity_in_contact`` (kernel shape only) pays the velocity term only while
     the tool touches the table, so that circling in the air earns nothing (docs/ARM_TASK.md, section 6).
@@ -154,6 +155,7 @@ class KukaCircleEnv(ImpedanceEnv):
         force_weight: float | None = None,
         link_contact_penalty: float | None = None,
         velocity_in_contact: bool = False,
+        force_sharpness_above: float = 0.2,
         max_joint_velocity: float | None = None,
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
@@ -175,6 +177,7 @@ class KukaCircleEnv(ImpedanceEnv):
             raise ValueError(f"reward must be one of {', '.join(map(repr, REWARD_WEIGHTS))}, got {reward!r}")
         given = {"distance": distance_weight, "velocity": velocity_weight, "orientation": orientation_weight,
                  "contact": contact_bonus, "force": force_weight, "link_contact": link_contact_penalty}
+        self.force_sharpness_above = nonnegative(force_sharpness_above=force_sharpness_above)["force_sharpness_above"]
         w = nonnegative(**{KWARG_OF_TERM[term]: REWARD_WEIGHTS[reward][term] if value is None else value
                            for term, value in given.items()})
         if reward == "kernel" and angular_velocity == 0:
@@ -293,7 +296,7 @@ class KukaCircleEnv(ImpedanceEnv):
         shared = {"orientation": -w["orientation"] * (1.0 + axis[2]),  # 1 - cos(angle to straight down)
                   "link_contact": -w["link_contact"] * float(self._other_contact)}
         if self.reward == "kernel":
-            sharpness = 2.0 if relative_force_error < 0 else 0.2
+            sharpness = 2.0 if relative_force_error < 0 else self.force_sharpness_above
             return {"distance": w["distance"] * math.exp(-distance / DISTANCE_SCALE),
                     "velocity": w["velocity"] * math.exp(-2.0 * velocity_error / math.hypot(*v_des))
                     * float(in_contact or not self.velocity_in_contact),

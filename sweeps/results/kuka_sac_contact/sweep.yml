@@ -1,0 +1,17 @@
+out: sweeps/results/kuka_sac_contact
+algo: sac
+n_timesteps: 200000
+seeds:
+- 0
+- 1
+- 2
+- 3
+- 4
+eval_freq: 10000
+eval_episodes: 5
+arms:
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs:
+    reward: kernel
+    velocity_weight: 3.0
+    velocity_in_contact: true
