@@ -193,15 +193,15 @@ def test_sbx_backend_trains_and_evaluates(tmp_path):
     assert (tmp_path / "eval" / "metrics.json").exists()
 
 
-@pytest.mark.parametrize("env_id, task", [("sb3_vic/Hopper-VariableGain-v0", "Hopper"),
-                                          ("sb3_vic/KukaCircleHeight-FixedGain-v0", "KukaCircleHeight")])
-def test_algo_may_be_left_out_and_the_default_is_recorded_and_announced(tmp_path, env_id, task):
+@pytest.mark.parametrize("env_id, task, algo", [("sb3_vic/Hopper-VariableGain-v0", "Hopper", "td3"),
+                                                ("sb3_vic/KukaCircleHeight-FixedGain-v0", "KukaCircleHeight", "sac")])
+def test_algo_may_be_left_out_and_the_default_is_recorded_and_announced(tmp_path, env_id, task, algo):
     result = run_cli("--env", env_id, *SHORT, "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.2",
                      "-f", str(tmp_path))
     assert result.returncode == 0, result.stderr
-    assert result.stdout.splitlines()[0] == f"algo: td3, the default for {task}"
-    (run,) = (tmp_path / "td3").iterdir()
-    assert yaml.safe_load((run / "config.yml").read_text())["algo"] == "td3"
+    assert result.stdout.splitlines()[0] == f"algo: {algo}, the default for {task}"
+    (run,) = (tmp_path / algo).iterdir()
+    assert yaml.safe_load((run / "config.yml").read_text())["algo"] == algo
 
 
 def test_an_explicit_algo_overrides_the_default_and_resume_keeps_the_recorded_one(tmp_path):
