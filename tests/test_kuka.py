@@ -181,6 +181,8 @@ def test_force_sharpness_above_prices_pressing_too_hard():
     assert env._reward_terms()["force"] == pytest.approx(0.5 * np.exp(-2.0))
     with pytest.raises(ValueError, match="force_sharpness_above must be a finite number >= 0"):
         KukaCircleEnv(reward="kernel", force_sharpness_above=-1.0)
+    with pytest.raises(ValueError, match="force_sharpness_above shapes the kernel reward's force term"):
+        KukaCircleEnv(force_sharpness_above=2.0)  # the linear shape has no sharpness to set
 
 
 def test_circle_progress_counts_the_commanded_turns_and_is_part_of_solved():

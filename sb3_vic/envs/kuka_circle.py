@@ -48,6 +48,7 @@ REWARD_WEIGHTS = {
 KWARG_OF_TERM = {"distance": "distance_weight", "velocity": "velocity_weight", "orientation": "orientation_weight",
                  "contact": "contact_bonus", "force": "force_weight", "link_contact": "link_contact_penalty"}
 DISTANCE_SCALE = 0.02  # m, of the kernel reward's distance term
+AUTHORS_FORCE_SHARPNESS_ABOVE = 0.2  # of the kernel reward's force term above the target (below it: 2)
 #: default fixed stiffness per joint, Nm/rad; the variable range is 1/10 to 2x of it
 KUKA_KP = (300.0, 300.0, 150.0, 150.0, 50.0, 30.0, 10.0)
 
@@ -158,7 +159,7 @@ class KukaCircleEnv(ImpedanceEnv):
         force_weight: float | None = None,
         link_contact_penalty: float | None = None,
         velocity_in_contact: bool = False,
-        force_sharpness_above: float = 0.2,
+        force_sharpness_above: float = AUTHORS_FORCE_SHARPNESS_ABOVE,
         max_joint_velocity: float | None = None,
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
@@ -186,6 +187,9 @@ class KukaCircleEnv(ImpedanceEnv):
         if reward == "kernel" and angular_velocity == 0:
             raise ValueError("reward='kernel' scales the velocity error by the desired speed, so it needs a "
                              "nonzero angular_velocity; use reward='linear' to hold the tool still")
+        if self.force_sharpness_above != AUTHORS_FORCE_SHARPNESS_ABOVE and reward != "kernel":
+            raise ValueError("force_sharpness_above shapes the kernel reward's force term; reward='linear' "
+                             "prices the force error linearly, the same on both sides")
         if velocity_in_contact and reward != "kernel":
             raise ValueError("velocity_in_contact needs reward='kernel': the linear shape's velocity term is a "
                              "penalty, and paying it only in contact would reward leaving the table")
