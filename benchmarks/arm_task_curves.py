@@ -34,10 +34,11 @@ def main() -> None:
     for trial in trials:
         evaluations = evaluation_metrics(trial["folder"] / trial["run_dir"])
         steps = [step for step, _ in evaluations]
+        algo, _env, *kwargs = trial["arm"].split(" ")
         for ax, (key, label, scale) in zip(axes, PANELS):
             values = [metrics.get(key, float("nan")) * scale for _, metrics in evaluations]
             ax.plot(steps, values, color=colours[trial["arm"]], alpha=0.8,
-                    label=f"{' '.join(trial['arm'].split(' ')[:1] + trial['arm'].split(' ')[2:])} seed {trial['seed']}")
+                    label=f"{' '.join([algo, *kwargs])} seed {trial['seed']}")
             ax.set_xlabel("env steps")
             ax.set_ylabel(label)
     axes[0].set_ylim(0, 10)
