@@ -3,13 +3,15 @@
 For each case (robot x parametrisation, the packaged TD3 networks, untrained: the time does not
 depend on the weights), it saves a run folder, exports it with ``sb3_vic.export`` and times
 batch-1 calls of the TorchScript file (torch, one thread), the ONNX file (onnxruntime, one
-thread) and, for reference, SB3's ``predict`` plus the wrapper's map. Prints the median and the
+thread; with the action filter's state as a third input where the run filters, as the
+hopper's ids do) and, for reference, SB3's ``predict`` plus the wrapper's map. Prints the median and the
 99th percentile over ``--calls`` calls, after 200 warm-up calls.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import tempfile
 import time
 from pathlib import Path
@@ -54,12 +56,13 @@ def measure(case: str, calls: int, options: ort.SessionOptions) -> list[tuple[fl
         obs, _ = plain.reset(seed=0)
         control = unwrap_wrapper(plain, ImpedanceAction)
         q = plain.unwrapped.measured_q
-        obs_t, q_t = torch.from_numpy(obs[None]), torch.from_numpy(q[None])
+        feed = {"obs": obs[None], "q": q[None], "action_prev": np.zeros((1, plain.action_space.shape[0]))}
+        feed = {name: feed[name] for name in json.loads((out / "policy.json").read_text())["inputs"]}
+        tensors = [torch.from_numpy(value) for value in feed.values()]
         scripted = torch.jit.load(str(out / "policy.pt"))
         session = ort.InferenceSession(str(out / "policy.onnx"), options)
-        feed = {"obs": obs[None], "q": q[None]}
         with torch.no_grad():
-            result = [timings(lambda: scripted(obs_t, q_t), calls)]
+            result = [timings(lambda: scripted(*tensors), calls)]
         result.append(timings(lambda: session.run(None, feed), calls))
         result.append(timings(lambda: control.action(model.predict(obs, deterministic=True)[0]), calls))
         plain.close()

@@ -9,7 +9,9 @@ Writes to ``RUN_DIR/export/`` (or ``--out``):
   float32; ``q`` the base of the target map, shape ``(batch, n_joints)`` float64: the measured
   joint positions for ``"relative"``, the previous step's ``q_des`` (the measured positions at
   the first step) for ``"incremental"``; the other maps ignore it. The outputs are float64,
-  shape ``(batch, n_joints)``.
+  shape ``(batch, n_joints)``. A run with an ``action_filter`` (the hopper's default) exports
+  ``(obs, q, action_prev) -> (q_des, kp, kd, tau_ff, action)``: the filter's state is the caller's,
+  ``action`` fed back as the next step's ``action_prev`` (NaN at an episode's first step).
 - ``policy.json``: the env id, joint order, units, decimation, physics and policy rates, the
   parametrisation with its gains or gain ranges, the target map, and the files' inputs and outputs.
 
@@ -91,12 +93,20 @@ class ImpedancePolicy(nn.Module):
 
     def forward(self, obs: torch.Tensor, q: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor,
                                                                     torch.Tensor]:
+        return self.command(self.act(obs), q)
+
+    def act(self, obs: torch.Tensor) -> torch.Tensor:
+        """The deterministic action in ``[-1, 1]``, float64 ``(batch, action_dim)``, of a raw observation batch."""
         x = obs.to(torch.float64)
         if self.normalize:
             x = torch.clamp((x - self.obs_mean) / self.obs_std, -self.clip_obs, self.clip_obs)
         a = self.actor(x.to(torch.float32))
         a = -1.0 + 0.5 * (a + 1.0) * 2.0  # SB3's unscale_action onto the [-1, 1] box, in float32 as SB3 does it
-        a = torch.clamp(a.to(torch.float64), -1.0, 1.0)
+        return torch.clamp(a.to(torch.float64), -1.0, 1.0)
+
+    def command(self, a: torch.Tensor, q: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor,
+                                                                  torch.Tensor]:
+        """``(q_des, kp, kd, tau_ff)`` of an action batch ``a`` in ``[-1, 1]`` and the map's base ``q``."""
         zeros = 0.0 * q  # read q whatever the map, so that every exported file has both inputs
         if not self.has_targets:
             return zeros, zeros, zeros, a * self.tau_max
@@ -113,6 +123,25 @@ class ImpedancePolicy(nn.Module):
         else:
             kp = self.kp_low + u * (self.kp_high - self.kp_low)
         return q_des, kp, self.damping * torch.sqrt(kp), zeros
+
+
+class FilteredImpedancePolicy(nn.Module):
+    """An :class:`ImpedancePolicy` behind the run's action filter, whose state the caller keeps.
+
+    ``(obs, q, action_prev) -> (q_des, kp, kd, tau_ff, action)``: ``action = action_prev + alpha
+    (a - action_prev)`` of the policy's action ``a``, or ``a`` itself where ``action_prev`` is NaN
+    (an episode's first step); feed ``action`` back as the next step's ``action_prev``.
+    """
+
+    def __init__(self, policy: ImpedancePolicy, alpha: float) -> None:
+        super().__init__()
+        self.policy = policy
+        self.alpha = float(alpha)
+
+    def forward(self, obs: torch.Tensor, q: torch.Tensor, action_prev: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        a = self.policy.act(obs)
+        a = torch.where(torch.isnan(action_prev), a, action_prev + self.alpha * (a - action_prev))
+        return (*self.policy.command(a, q), a)
 
 
 class DeterministicActor(nn.Module):
@@ -153,16 +182,15 @@ def load_run(run_dir: Path, model_name: str) -> tuple[dict[str, Any], Any, gym.E
     return config, model, env, stats
 
 
-def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy:
-    """The exportable module of ``model`` on ``env`` (its parametrisation's map) with ``stats`` (VecNormalize)."""
+def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy | FilteredImpedancePolicy:
+    """The exportable module of ``model`` on ``env`` (its parametrisation's map and action filter) with
+    ``stats`` (VecNormalize)."""
     control = unwrap_wrapper(env, ImpedanceAction)
+    policy = ImpedancePolicy(DeterministicActor(model), control) if stats is None else ImpedancePolicy(
+        DeterministicActor(model), control, stats.obs_rms.mean, stats.obs_rms.var, stats.clip_obs, stats.epsilon)
     if control.action_filter < 1.0:
-        raise ConfigError(f"this run filters its actions (action_filter={control.action_filter}): the exported "
-                          "model maps (obs, q) alone and has no filter state; export runs with action_filter 1")
-    if stats is None:
-        return ImpedancePolicy(DeterministicActor(model), control).eval()
-    return ImpedancePolicy(DeterministicActor(model), control, stats.obs_rms.mean, stats.obs_rms.var,
-                           stats.clip_obs, stats.epsilon).eval()
+        return FilteredImpedancePolicy(policy, control.action_filter).eval()
+    return policy.eval()
 
 
 def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[str, Any]:
@@ -177,6 +205,15 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
                  "damping_ratio": control.damping.tolist(), "kd": "damping_ratio * sqrt(kp)"}
     else:
         gains = {"kp": 0.0, "kd": 0.0, "tau_ff": "a * tau_max"}
+    inputs = {"obs": f"float32 (batch, {env.observation_space.shape[0]}): the env's raw observation",
+              "q": f"float64 (batch, {robot.n_joints}): "
+                   f"{BASE_OF_MAP.get(getattr(control, 'target_map', None), 'ignored (any values)')}"}
+    outputs = {name: f"float64 (batch, {robot.n_joints})" for name in OUTPUTS}
+    if control.action_filter < 1.0:
+        width = control.action_space.shape[0]
+        inputs["action_prev"] = (f"float64 (batch, {width}): the previous step's action output, NaN at an "
+                                 "episode's first step (whose action passes unfiltered)")
+        outputs["action"] = f"float64 (batch, {width}): the filtered action in [-1, 1], the next action_prev"
     return {
         "env_id": config["env_id"], "env_kwargs": config.get("env_kwargs", {}), "algo": config["algo"],
         "task": task, "parametrisation": parametrisation, "tracking_reward": tracking,
@@ -188,10 +225,7 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
         "target_map": getattr(control, "target_map", None),
         "target_span_rad": getattr(control, "target_span", np.zeros(0)).tolist() or None,
         "gains": gains, "observation_normalization_included": normalized,
-        "inputs": {"obs": f"float32 (batch, {env.observation_space.shape[0]}): the env's raw observation",
-                   "q": f"float64 (batch, {robot.n_joints}): "
-                        f"{BASE_OF_MAP.get(getattr(control, 'target_map', None), 'ignored (any values)')}"},
-        "outputs": {name: f"float64 (batch, {robot.n_joints})" for name in OUTPUTS},
+        "action_filter_alpha": control.action_filter, "inputs": inputs, "outputs": outputs,
         "law": "tau = clip(kp (q_des - q) - kd dq + tau_ff, -tau_max, tau_max), at physics_rate_hz, the command "
                "held for decimation physics steps",
     }
@@ -204,19 +238,22 @@ def export(run_dir: Path, out: Path | None = None, model_name: str = "final_mode
         policy = build_policy(model, env, stats)
         out = out or run_dir / "export"
         out.mkdir(parents=True, exist_ok=True)
-        obs = torch.zeros(1, env.observation_space.shape[0], dtype=torch.float32)
-        q = torch.zeros(1, env.unwrapped.n_joints, dtype=torch.float64)
+        about = description(config, env, stats is not None)
+        inputs = {"obs": torch.zeros(1, env.observation_space.shape[0], dtype=torch.float32),
+                  "q": torch.zeros(1, env.unwrapped.n_joints, dtype=torch.float64),
+                  "action_prev": torch.zeros(1, env.action_space.shape[0], dtype=torch.float64)}
+        inputs = {name: inputs[name] for name in about["inputs"]}
+        example = tuple(inputs.values())
         with warnings.catch_warnings():  # torch 2.13 deprecates TorchScript, and ONNX export through it
             warnings.simplefilter("ignore", DeprecationWarning)
             with torch.no_grad():
-                scripted = torch.jit.freeze(torch.jit.trace(policy, (obs, q), check_trace=False))
+                scripted = torch.jit.freeze(torch.jit.trace(policy, example, check_trace=False))
             runs.atomic_save(out / "policy.pt", lambda path: torch.jit.save(scripted, str(path)))
             runs.atomic_save(out / "policy.onnx", lambda path: torch.onnx.export(
-                policy, (obs, q), str(path), opset_version=17, dynamo=False, input_names=["obs", "q"],
-                output_names=list(OUTPUTS), dynamic_axes={"obs": {0: "batch"}, "q": {0: "batch"},
-                                                          **{name: {0: "batch"} for name in OUTPUTS}}))
-        runs.atomic_write_text(out / "policy.json",
-                               json.dumps(description(config, env, stats is not None), indent=2) + "\n")
+                policy, example, str(path), opset_version=17, dynamo=False, input_names=list(inputs),
+                output_names=list(about["outputs"]),
+                dynamic_axes={name: {0: "batch"} for name in (*inputs, *about["outputs"])}))
+        runs.atomic_write_text(out / "policy.json", json.dumps(about, indent=2) + "\n")
     finally:
         env.close()
     return out

@@ -6,7 +6,10 @@
 # budget per arm), copied into hopper_study_zoo.yml with the tracking ids given their base id's entry.
 # Seeds 0-4 of every arm come first and seeds 5-9 of the three main arms after them, so that a study cut
 # short is balanced; the authors' height reward ("new_max") runs last on the three main arms.
-# 70 trials of 150k TD3 steps: about 8-10 minutes each here, two side by side (about 6 h).
+# 70 trials of 150k TD3 steps: measured 24-26 minutes each here for the [128, 128] entries, two side by
+# side (about 13-14 h in all). Restarted on 2026-12-13 when the hopper's ids took action_filter 0.15
+# (sweeps/hopper_filter.yml); the torque arm's seeds 0-4 under the unfiltered defaults are in git history
+# (sweeps/results/hopper_study at commit e3224d6).
 out: sweeps/results/hopper_study
 algo: td3
 conf_file: sweeps/hopper_study_zoo.yml

@@ -9,16 +9,18 @@ import onnxruntime as ort
 import pytest
 import torch
 import yaml
+from stable_baselines3.common.env_util import unwrap_wrapper
 from stable_baselines3.common.vec_env import VecNormalize
 
 from sb3_vic.evaluation import load_policy
 from sb3_vic.export import FILES, export
 from sb3_vic.export import main as export_main
 from sb3_vic.training import TrainOptions, run_config, train
+from sb3_vic.wrappers.control import ImpedanceAction
 
 CASES = {  # name: (id, env kwargs, hyperparameters)
     "hopper-torque": ("Hopper-Torque-v0", {}, {}),
-    "hopper-fixed": ("Hopper-FixedGain-v0", {}, {}),
+    "hopper-fixed-unfiltered": ("Hopper-FixedGain-v0", {"action_filter": 1.0}, {}),
     "hopper-variable-normalized": ("Hopper-VariableGain-v0", {}, {"normalize": True}),
     "arm-torque": ("KukaCircle-Torque-v0", {}, {}),
     "arm-fixed-nominal": ("KukaCircle-FixedGain-v0", {"target_map": "nominal", "target_span": 0.5}, {}),
@@ -50,10 +52,13 @@ def test_exported_policies_give_the_python_command_to_1e_5_over_1000_steps(tmp_p
     obs, _ = env.reset(seed=0)
     control = env.unwrapped
     incremental, base = kwargs.get("target_map") == "incremental", None  # the map's base: see export's docstring
+    filtered = unwrap_wrapper(env, ImpedanceAction).action_filter < 1.0  # the files then take the filter's state
+    first_steps = []
     while len(observations) < 1000:
         policy_obs = normalizer.normalize_obs(obs) if isinstance(normalizer, VecNormalize) else obs
         action, _ = model.predict(policy_obs, deterministic=True)
         q = base if incremental and base is not None else control.measured_q
+        first_steps.append(base is None)
         observations.append(obs)
         positions.append(q)
         obs, _, terminated, truncated, info = env.step(action)
@@ -66,20 +71,31 @@ def test_exported_policies_give_the_python_command_to_1e_5_over_1000_steps(tmp_p
     env.close()
     expected = np.array(commands)
     obs_batch, q_batch = np.array(observations, dtype=np.float32), np.array(positions, dtype=np.float64)
+    description = json.loads((out / "policy.json").read_text())
+    assert ("action_prev" in description["inputs"]) == filtered == (description["action_filter_alpha"] < 1.0)
     scripted = torch.jit.load(str(out / "policy.pt"))
     session = ort.InferenceSession(str(out / "policy.onnx"))
     torchscript, onnx = [], []
-    for obs_row, q_row in zip(obs_batch[:, None], q_batch[:, None]):  # one call per step, as on a robot
+    state = {"torchscript": None, "onnx": None}  # each file's filter state, fed back as on a robot
+    for obs_row, q_row, first in zip(obs_batch[:, None], q_batch[:, None], first_steps):  # one call per step
+        feeds = {}
+        for file in state:
+            feeds[file] = {"obs": obs_row, "q": q_row}
+            if filtered:
+                width = model.action_space.shape[0]
+                feeds[file]["action_prev"] = np.full((1, width), np.nan) if first else state[file]
         with torch.no_grad():
-            torchscript.append(np.concatenate([t.numpy() for t in scripted(torch.from_numpy(obs_row),
-                                                                           torch.from_numpy(q_row))], axis=1))
-        onnx.append(np.concatenate(session.run(None, {"obs": obs_row, "q": q_row}), axis=1))
+            outputs = [t.numpy() for t in scripted(*map(torch.from_numpy, feeds["torchscript"].values()))]
+        onnx_outputs = session.run(None, feeds["onnx"])
+        if filtered:
+            state["torchscript"], state["onnx"] = outputs.pop(), onnx_outputs.pop()
+        torchscript.append(np.concatenate(outputs, axis=1))
+        onnx.append(np.concatenate(onnx_outputs, axis=1))
     # 1e-5 of each output's range (at least 1 rad, Nm/rad, Nm s/rad or Nm): the float32 actor's last bit
     # (1.2e-7 of an action) moves the arm's 176 Nm torque command by 2e-5 Nm when kernels sum in another order
     scale = np.maximum(1.0, np.abs(expected).max(axis=0))
     for exported in (np.concatenate(torchscript), np.concatenate(onnx)):
         assert np.max(np.abs(exported - expected) / scale) <= 1e-5
-    description = json.loads((out / "policy.json").read_text())
     assert description["env_id"] == f"sb3_vic/{CASES[name][0]}" and description["decimation"] >= 1
     assert len(description["joint_names"]) == q_batch.shape[1]
     assert description["observation_normalization_included"] == (name == "hopper-variable-normalized")
@@ -99,8 +115,5 @@ def test_export_bad_input_is_one_line_and_writes_nothing(tmp_path, capsys):
         export_main([str(mismatched)])
     (mismatched / "config.yml").write_text(yaml.safe_dump({**config, "env_id": "sb3_vic/Walker-Torque-v0"}))
     with pytest.raises(SystemExit, match="unknown env id 'sb3_vic/Walker-Torque-v0'"):
-        export_main([str(mismatched)])
-    (mismatched / "config.yml").write_text(yaml.safe_dump({**config, "env_kwargs": {"action_filter": 0.5}}))
-    with pytest.raises(SystemExit, match=r"filters its actions \(action_filter=0.5\): the exported model maps"):
         export_main([str(mismatched)])
     assert not (mismatched / "export").exists() and not (empty / "export").exists()

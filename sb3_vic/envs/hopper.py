@@ -31,6 +31,8 @@ DROP_HEIGHTS = (0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5)
 #: below and above the stretched height, and its curvature (after the authors' environment code)
 KERNEL_TOP, KERNEL_GROUND, KERNEL_AIR, KERNEL_CURVE = STRETCHED_HEIGHT + 0.5, (0.0, 0.2), (0.75, 4.0), 5.0
 HEIGHT_REWARDS = ("per_step", "new_max")
+#: every hopper parametrisation's default ``action_filter`` alpha (a time constant of about 6 env steps, 100 ms)
+ACTION_FILTER = 0.15
 IMPACT_SHAPES = ("excess", "above_limit", "over_passive")
 
 
@@ -111,7 +113,13 @@ class HopperEnv(ImpedanceEnv):
     nominal_posture = (0.6, -1.2)  # rad: the bent stance the resets start around
     #: tracking weight k 0.1: at k = 1 none of 3 seeds learned to hop in 60k steps, at 0.1 all did
     #: (docs/REPRODUCTION.md, "reality gap")
-    control_defaults = {"Torque": {}, "FixedGain": {"kp": 5.0}, "VariableGain": {"kp_range": (0.5, 10.0)},
+    #: action filter alpha 0.15 (a 100 ms low-pass) on every parametrisation: it cut the variable-gain
+    #: hopper's gain chatter from 0.49 to 0.15-0.16 with every seed hopping (docs/REPRODUCTION.md,
+    #: "choosing the hopper's defaults"); the other parametrisations get it too, so that the arms of a
+    #: comparison differ only in what the action means
+    control_defaults = {"Torque": {"action_filter": ACTION_FILTER},
+                        "FixedGain": {"kp": 5.0, "action_filter": ACTION_FILTER},
+                        "VariableGain": {"kp_range": (0.5, 10.0), "action_filter": ACTION_FILTER},
                         "Tracking": {"k": 0.1}}
     #: 1 ms physics steps; friction of about 2 % of the 2.5 Nm motors (no measured figures exist for the leg)
     reality_gaps = {
