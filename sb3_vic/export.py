@@ -13,7 +13,8 @@ Writes to ``RUN_DIR/export/`` (or ``--out``):
   ``(obs, q, action_prev) -> (q_des, kp, kd, tau_ff, action)``: the filter's state is the caller's,
   ``action`` fed back as the next step's ``action_prev`` (NaN at an episode's first step).
 - ``policy.json``: the env id, joint order, units, decimation, physics and policy rates, the
-  parametrisation with its gains or gain ranges, the target map, and the files' inputs and outputs.
+  parametrisation with its gains or gain ranges, the target map, the action filter's alpha (1: none),
+  and the files' inputs and outputs.
 
 The robot runs ``tau = kp (q_des - q) - kd dq + tau_ff`` at its physics rate, holding the
 command for ``decimation`` physics steps. Every file is written atomically. Only models of the

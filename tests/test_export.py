@@ -77,13 +77,13 @@ def test_exported_policies_give_the_python_command_to_1e_5_over_1000_steps(tmp_p
     session = ort.InferenceSession(str(out / "policy.onnx"))
     torchscript, onnx = [], []
     state = {"torchscript": None, "onnx": None}  # each file's filter state, fed back as on a robot
+    reset_state = np.full((1, model.action_space.shape[0]), np.nan)
     for obs_row, q_row, first in zip(obs_batch[:, None], q_batch[:, None], first_steps):  # one call per step
         feeds = {}
         for file in state:
             feeds[file] = {"obs": obs_row, "q": q_row}
             if filtered:
-                width = model.action_space.shape[0]
-                feeds[file]["action_prev"] = np.full((1, width), np.nan) if first else state[file]
+                feeds[file]["action_prev"] = reset_state if first else state[file]
         with torch.no_grad():
             outputs = [t.numpy() for t in scripted(*map(torch.from_numpy, feeds["torchscript"].values()))]
         onnx_outputs = session.run(None, feeds["onnx"])
