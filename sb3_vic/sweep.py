@@ -325,7 +325,7 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
 
 def _progress(counts: dict[str, int], running: dict[Any, tuple[Trial, int, int]]) -> Table:
     table = Table(title="sweep")
-    for column in ("total", "skipped (finished before)", "done", "running", "failed"):
+    for column in ("total", "skipped (finished before)", "done", "running or queued", "failed"):
         table.add_column(column, justify="right")
     table.add_row(str(counts["total"]), str(counts["skipped"]), str(counts["done"]), str(len(running)),
                   str(counts["failed"]))
