@@ -187,8 +187,8 @@ def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy
     """The exportable module of ``model`` on ``env`` (its parametrisation's map and action filter) with
     ``stats`` (VecNormalize)."""
     control = unwrap_wrapper(env, ImpedanceAction)
-    policy = ImpedancePolicy(DeterministicActor(model), control) if stats is None else ImpedancePolicy(
-        DeterministicActor(model), control, stats.obs_rms.mean, stats.obs_rms.var, stats.clip_obs, stats.epsilon)
+    normalization = () if stats is None else (stats.obs_rms.mean, stats.obs_rms.var, stats.clip_obs, stats.epsilon)
+    policy = ImpedancePolicy(DeterministicActor(model), control, *normalization)
     if control.action_filter < 1.0:
         return FilteredImpedancePolicy(policy, control.action_filter).eval()
     return policy.eval()
