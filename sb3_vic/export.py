@@ -11,7 +11,9 @@ Writes to ``RUN_DIR/export/`` (or ``--out``):
   the first step) for ``"incremental"``; the other maps ignore it. The outputs are float64,
   shape ``(batch, n_joints)``. A run with an ``action_filter`` (the hopper's default) exports
   ``(obs, q, action_prev) -> (q_des, kp, kd, tau_ff, action)``: the filter's state is the caller's,
-  ``action`` fed back as the next step's ``action_prev`` (NaN at an episode's first step).
+  ``action`` fed back as the next step's ``action_prev`` (NaN at an episode's first step). Where the
+  run observed the filter's state (``observe_filter``), ``obs`` is still the robot's observation: the
+  files append ``action_prev`` (zeros at the first step) to it, as the env does.
 - ``policy.json``: the env id, joint order, units, decimation, physics and policy rates, the
   parametrisation with its gains or gain ranges, the target map, the action filter's alpha (1: none),
   and the files' inputs and outputs.
@@ -131,15 +133,19 @@ class FilteredImpedancePolicy(nn.Module):
 
     ``(obs, q, action_prev) -> (q_des, kp, kd, tau_ff, action)``: ``action = action_prev + alpha
     (a - action_prev)`` of the policy's action ``a``, or ``a`` itself where ``action_prev`` is NaN
-    (an episode's first step); feed ``action`` back as the next step's ``action_prev``.
+    (an episode's first step); feed ``action`` back as the next step's ``action_prev``. With
+    ``observed``, the policy sees ``obs`` with ``action_prev`` appended (zeros where NaN), float32.
     """
 
-    def __init__(self, policy: ImpedancePolicy, alpha: float) -> None:
+    def __init__(self, policy: ImpedancePolicy, alpha: float, observed: bool = False) -> None:
         super().__init__()
         self.policy = policy
         self.alpha = float(alpha)
+        self.observed = observed
 
     def forward(self, obs: torch.Tensor, q: torch.Tensor, action_prev: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        if self.observed:
+            obs = torch.cat([obs.to(torch.float32), torch.nan_to_num(action_prev, nan=0.0).to(torch.float32)], dim=1)
         a = self.policy.act(obs)
         a = torch.where(torch.isnan(action_prev), a, action_prev + self.alpha * (a - action_prev))
         return (*self.policy.command(a, q), a)
@@ -190,7 +196,7 @@ def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy
     normalization = () if stats is None else (stats.obs_rms.mean, stats.obs_rms.var, stats.clip_obs, stats.epsilon)
     policy = ImpedancePolicy(DeterministicActor(model), control, *normalization)
     if control.action_filter < 1.0:
-        return FilteredImpedancePolicy(policy, control.action_filter).eval()
+        return FilteredImpedancePolicy(policy, control.action_filter, control.observe_filter).eval()
     return policy.eval()
 
 
@@ -206,7 +212,9 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
                  "damping_ratio": control.damping.tolist(), "kd": "damping_ratio * sqrt(kp)"}
     else:
         gains = {"kp": 0.0, "kd": 0.0, "tau_ff": "a * tau_max"}
-    inputs = {"obs": f"float32 (batch, {env.observation_space.shape[0]}): the env's raw observation",
+    robot_obs = ("the robot's raw observation, without the filter's state (the files append action_prev)"
+                 if control.observe_filter else "the env's raw observation")
+    inputs = {"obs": f"float32 (batch, {control.env.observation_space.shape[0]}): {robot_obs}",
               "q": f"float64 (batch, {robot.n_joints}): "
                    f"{BASE_OF_MAP.get(getattr(control, 'target_map', None), 'ignored (any values)')}"}
     outputs = {name: f"float64 (batch, {robot.n_joints})" for name in OUTPUTS}
@@ -226,7 +234,8 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
         "target_map": getattr(control, "target_map", None),
         "target_span_rad": getattr(control, "target_span", np.zeros(0)).tolist() or None,
         "gains": gains, "observation_normalization_included": normalized,
-        "action_filter_alpha": control.action_filter, "inputs": inputs, "outputs": outputs,
+        "action_filter_alpha": control.action_filter, "observe_filter": control.observe_filter,
+        "inputs": inputs, "outputs": outputs,
         "law": "tau = clip(kp (q_des - q) - kd dq + tau_ff, -tau_max, tau_max), at physics_rate_hz, the command "
                "held for decimation physics steps",
     }
@@ -240,7 +249,8 @@ def export(run_dir: Path, out: Path | None = None, model_name: str = "final_mode
         out = out or run_dir / "export"
         out.mkdir(parents=True, exist_ok=True)
         about = description(config, env, stats is not None)
-        inputs = {"obs": torch.zeros(1, env.observation_space.shape[0], dtype=torch.float32),
+        robot_obs_dim = unwrap_wrapper(env, ImpedanceAction).env.observation_space.shape[0]
+        inputs = {"obs": torch.zeros(1, robot_obs_dim, dtype=torch.float32),
                   "q": torch.zeros(1, env.unwrapped.n_joints, dtype=torch.float64),
                   "action_prev": torch.zeros(1, env.action_space.shape[0], dtype=torch.float64)}
         inputs = {name: inputs[name] for name in about["inputs"]}

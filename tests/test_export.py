@@ -22,6 +22,7 @@ CASES = {  # name: (id, env kwargs, hyperparameters)
     "hopper-torque": ("Hopper-Torque-v0", {}, {}),
     "hopper-fixed-unfiltered": ("Hopper-FixedGain-v0", {"action_filter": 1.0}, {}),
     "hopper-variable-normalized": ("Hopper-VariableGain-v0", {}, {"normalize": True}),
+    "hopper-variable-observed-normalized": ("Hopper-VariableGain-v0", {"observe_filter": True}, {"normalize": True}),
     "arm-torque": ("KukaCircle-Torque-v0", {}, {}),
     "arm-fixed-nominal": ("KukaCircle-FixedGain-v0", {"target_map": "nominal", "target_span": 0.5}, {}),
     "arm-variable-relative": ("KukaCircle-VariableGain-v0", {"target_map": "relative", "target_span": 0.1},
@@ -52,14 +53,16 @@ def test_exported_policies_give_the_python_command_to_1e_5_over_1000_steps(tmp_p
     obs, _ = env.reset(seed=0)
     control = env.unwrapped
     incremental, base = kwargs.get("target_map") == "incremental", None  # the map's base: see export's docstring
-    filtered = unwrap_wrapper(env, ImpedanceAction).action_filter < 1.0  # the files then take the filter's state
+    control_wrapper = unwrap_wrapper(env, ImpedanceAction)
+    filtered = control_wrapper.action_filter < 1.0  # the files then take the filter's state
+    robot_obs_dim = control_wrapper.env.observation_space.shape[0]  # the files append an observed filter state
     first_steps = []
     while len(observations) < 1000:
         policy_obs = normalizer.normalize_obs(obs) if isinstance(normalizer, VecNormalize) else obs
         action, _ = model.predict(policy_obs, deterministic=True)
         q = base if incremental and base is not None else control.measured_q
         first_steps.append(base is None)
-        observations.append(obs)
+        observations.append(obs[:robot_obs_dim])
         positions.append(q)
         obs, _, terminated, truncated, info = env.step(action)
         base = info["q_des"]
@@ -98,7 +101,8 @@ def test_exported_policies_give_the_python_command_to_1e_5_over_1000_steps(tmp_p
         assert np.max(np.abs(exported - expected) / scale) <= 1e-5
     assert description["env_id"] == f"sb3_vic/{CASES[name][0]}" and description["decimation"] >= 1
     assert len(description["joint_names"]) == q_batch.shape[1]
-    assert description["observation_normalization_included"] == (name == "hopper-variable-normalized")
+    assert description["observation_normalization_included"] == name.endswith("normalized")
+    assert description["observe_filter"] == (robot_obs_dim < env.observation_space.shape[0])
 
 
 def test_export_bad_input_is_one_line_and_writes_nothing(tmp_path, capsys):

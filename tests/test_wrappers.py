@@ -130,3 +130,30 @@ def test_action_filter_is_a_first_order_low_pass_restarted_each_episode(make):
     for bad in (0.0, 1.5, -0.1, True, "half"):
         with pytest.raises(ValueError, match=r"action_filter is the low-pass's alpha, in \(0, 1\]"):
             make(HopperEnv(), bad)
+
+
+@pytest.mark.parametrize("make", [lambda env, **kw: TorqueControl(env, **kw),
+                                  lambda env, **kw: FixedGainPD(env, kp=5.0, **kw),
+                                  lambda env, **kw: VariableGainPD(env, kp_range=(0.5, 10.0), **kw)])
+def test_observe_filter_appends_the_filter_state_zeros_at_reset(make):
+    env, plain = make(HopperEnv(), action_filter=0.25, observe_filter=True), make(HopperEnv(), action_filter=0.25)
+    n = env.action_space.shape[0]
+    assert env.observation_space.shape == (plain.observation_space.shape[0] + n,)
+    np.testing.assert_array_equal(env.observation_space.low[-n:], -1.0)
+    np.testing.assert_array_equal(env.observation_space.high[-n:], 1.0)
+    obs, _ = env.reset(seed=0)
+    plain_obs, _ = plain.reset(seed=0)
+    np.testing.assert_array_equal(obs, np.concatenate([plain_obs, np.zeros(n)]).astype(np.float32))
+    for a in np.random.default_rng(0).uniform(-1, 1, (5, n)):
+        obs, *_ = env.step(a)
+        plain_obs, *_ = plain.step(a)
+        assert obs.dtype == plain_obs.dtype and env.observation_space.contains(obs)
+        np.testing.assert_array_equal(obs[:-n], plain_obs)  # the same physics; only the observation grows
+        np.testing.assert_allclose(obs[-n:], env.filtered_action, rtol=1e-6)
+    obs, _ = env.reset(seed=1)
+    np.testing.assert_array_equal(obs[-n:], 0.0)
+    with pytest.raises(ValueError, match=r"observe_filter=True observes the action filter's state, but action_filter "
+                                         r"is 1 \(no filter\)"):
+        make(HopperEnv(), observe_filter=True)
+    with pytest.raises(ValueError, match=r"observe_filter must be True or False, got 'yes'"):
+        make(HopperEnv(), action_filter=0.25, observe_filter="yes")

@@ -23,7 +23,9 @@ joint-position actions do:
 Every parametrisation takes ``action_filter`` (alpha in ``(0, 1]``, default 1: off): a first-order
 low-pass on the action before it is mapped, ``a_f = a_f_prev + alpha * (a - a_f_prev)`` per env step
 (the first action of an episode passes as is), as real-robot impedance controllers filter their
-commands. On the log-scaled stiffness it filters the exponent. The filter's state is not observed.
+commands. On the log-scaled stiffness it filters the exponent. With ``observe_filter=True`` the
+filter's state (the last filtered action, zeros at an episode's start) is appended to the
+observation, so that the policy sees the command it is moving from; without it the state is hidden.
 """
 
 from __future__ import annotations
@@ -47,7 +49,8 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
 
     has_position_targets: ClassVar[bool]
 
-    def __init__(self, env: gym.Env, joints_per_action: int, action_filter: float = 1.0) -> None:
+    def __init__(self, env: gym.Env, joints_per_action: int, action_filter: float = 1.0,
+                 observe_filter: bool = False) -> None:
         space = env.action_space
         if not (isinstance(space, spaces.Dict) and set(space.spaces) == COMMAND_KEY_SET):
             raise TypeError(f"{type(self).__name__} wraps an env whose action space is the impedance command "
@@ -60,15 +63,42 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         self.n_joints = self.q_low.shape[0]
         self._zeros = np.zeros(self.n_joints)  # the env copies the command: safe to share
         self.action_space = spaces.Box(-1.0, 1.0, (joints_per_action * self.n_joints,), dtype=np.float32)
+        self._zero_action = np.zeros(self.action_space.shape)
         if not (isinstance(action_filter, (int, float)) and not isinstance(action_filter, bool)
                 and 0.0 < action_filter <= 1.0):
             raise ValueError(f"action_filter is the low-pass's alpha, in (0, 1] (1: no filter), got {action_filter!r}")
         self.action_filter = float(action_filter)
         self.filtered_action: np.ndarray | None = None  # the filter's state, None at an episode's start
+        if not isinstance(observe_filter, bool):
+            raise ValueError(f"observe_filter must be True or False, got {observe_filter!r}")
+        if observe_filter and self.action_filter == 1.0:
+            raise ValueError("observe_filter=True observes the action filter's state, but action_filter is 1 "
+                             "(no filter); give action_filter in (0, 1) or leave observe_filter False")
+        self.observe_filter = observe_filter
+        if observe_filter:
+            base = env.observation_space
+            if not (isinstance(base, spaces.Box) and len(base.shape) == 1):
+                raise TypeError(f"observe_filter appends to a flat Box observation, got {base}")
+            n = self.action_space.shape[0]
+            self.observation_space = spaces.Box(np.concatenate([base.low, -np.ones(n)]).astype(base.dtype),
+                                                np.concatenate([base.high, np.ones(n)]).astype(base.dtype),
+                                                dtype=base.dtype)
 
     def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
         self.filtered_action = None
-        return super().reset(**kwargs)
+        obs, info = super().reset(**kwargs)
+        return self._observed(obs), info
+
+    def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+        obs, reward, terminated, truncated, info = super().step(action)
+        return self._observed(obs), reward, terminated, truncated, info
+
+    def _observed(self, obs: np.ndarray) -> np.ndarray:
+        """``obs``, with the filter's state appended under ``observe_filter``: shape ``(obs_dim + action_dim,)``."""
+        if not self.observe_filter:
+            return obs
+        state = self._zero_action if self.filtered_action is None else self.filtered_action
+        return np.concatenate([obs, state]).astype(obs.dtype)
 
     def action(self, action: np.ndarray) -> dict[str, np.ndarray]:
         try:
@@ -105,9 +135,9 @@ class TorqueControl(ImpedanceAction):
 
     has_position_targets = False
 
-    def __init__(self, env: gym.Env, action_filter: float = 1.0) -> None:
-        gym.utils.RecordConstructorArgs.__init__(self, action_filter=action_filter)
-        super().__init__(env, joints_per_action=1, action_filter=action_filter)
+    def __init__(self, env: gym.Env, action_filter: float = 1.0, observe_filter: bool = False) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, action_filter=action_filter, observe_filter=observe_filter)
+        super().__init__(env, joints_per_action=1, action_filter=action_filter, observe_filter=observe_filter)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         zeros = self._zeros
@@ -128,8 +158,8 @@ class PositionTargets(ImpedanceAction):
     has_position_targets = True
 
     def __init__(self, env: gym.Env, joints_per_action: int, target_map: str, target_span: Any,
-                 action_filter: float = 1.0) -> None:
-        super().__init__(env, joints_per_action, action_filter)
+                 action_filter: float = 1.0, observe_filter: bool = False) -> None:
+        super().__init__(env, joints_per_action, action_filter, observe_filter)
         if target_map not in TARGET_MAPS:
             raise ValueError(f"target_map must be one of {', '.join(map(repr, TARGET_MAPS))}, got {target_map!r}")
         self.target_map = target_map
@@ -187,6 +217,7 @@ class FixedGainPD(PositionTargets):
             with the robot's ``damping_ratio``.
         target_map, target_span: see :class:`PositionTargets`.
         action_filter: the action low-pass's alpha (module docstring).
+        observe_filter: append the filter's state to the observation (module docstring).
 
     Example:
         >>> from sb3_vic.envs import HopperEnv
@@ -197,10 +228,10 @@ class FixedGainPD(PositionTargets):
 
     def __init__(self, env: gym.Env, kp: float | np.ndarray, kd: float | np.ndarray | None = None,
                  target_map: str = "range", target_span: float | np.ndarray | None = None,
-                 action_filter: float = 1.0) -> None:
+                 action_filter: float = 1.0, observe_filter: bool = False) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, kp=kp, kd=kd, target_map=target_map, target_span=target_span,
-                                                 action_filter=action_filter)
-        super().__init__(env, 1, target_map, target_span, action_filter)
+                                                 action_filter=action_filter, observe_filter=observe_filter)
+        super().__init__(env, 1, target_map, target_span, action_filter, observe_filter)
         n = self.n_joints
         self.kp = per_joint("kp", kp, n, positive=True)
         if kd is None:
@@ -226,6 +257,7 @@ class VariableGainPD(PositionTargets):
         scale: ``"log"`` (default) or ``"linear"``.
         target_map, target_span: see :class:`PositionTargets`.
         action_filter: the action low-pass's alpha (module docstring).
+        observe_filter: append the filter's state to the observation (module docstring).
 
     Example:
         >>> from sb3_vic.envs import HopperEnv
@@ -243,11 +275,12 @@ class VariableGainPD(PositionTargets):
         target_map: str = "range",
         target_span: float | np.ndarray | None = None,
         action_filter: float = 1.0,
+        observe_filter: bool = False,
     ) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, kp_range=kp_range, damping=damping, scale=scale,
                                                  target_map=target_map, target_span=target_span,
-                                                 action_filter=action_filter)
-        super().__init__(env, 2, target_map, target_span, action_filter)
+                                                 action_filter=action_filter, observe_filter=observe_filter)
+        super().__init__(env, 2, target_map, target_span, action_filter, observe_filter)
         n = self.n_joints
         try:
             low, high = kp_range
