@@ -138,11 +138,16 @@ def id_defaults(id_: str) -> dict[str, Any]:
     defaults of its env class, parametrisation and tracking reward (``render_mode`` aside),
     overridden by the id's registered kwargs. Runs record them, so that a saved run rebuilds the
     env it ran with after any package default changes."""
+    return {**constructor_defaults(id_), **gym.spec(id_).kwargs}
+
+
+def constructor_defaults(id_: str) -> dict[str, Any]:
+    """The constructor defaults of a registered id's env class, parametrisation and tracking reward
+    (``render_mode`` aside), before the id's registered kwargs."""
     task, control, tracking = variant_of(id_)
     classes = [TASKS[task].env_class, CONTROLS[control], *([TrajectoryTrackingReward] if tracking else [])]
-    defaults = {name: param.default for cls in classes for name, param in _parameters(cls).items()
-                if param.default is not inspect.Parameter.empty and name != "render_mode"}
-    return {**defaults, **gym.spec(id_).kwargs}
+    return {name: param.default for cls in classes for name, param in _parameters(cls).items()
+            if param.default is not inspect.Parameter.empty and name != "render_mode"}
 
 
 def robot_class(id_: str) -> type[ImpedanceEnv]:

@@ -52,6 +52,7 @@ from rich.live import Live
 from rich.table import Table
 
 from sb3_vic.config import ConfigError, is_int, load_yaml
+from sb3_vic.registration import constructor_defaults
 from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, read_run_config
 
 RESULT = "result.json"
@@ -239,6 +240,9 @@ def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
         if key == "env_defaults" and key not in saved:  # recorded since the arm's default target map changed
             continue
         then, now = saved.get(key), wanted[key]
+        if key == "env_defaults":  # a kwarg the package added since, at its constructor default, changes nothing
+            defaults = yaml.safe_load(config_yaml(constructor_defaults(wanted["env_id"])))
+            then = {**{k: v for k, v in defaults.items() if k not in then}, **then}
         if isinstance(then, dict) and isinstance(now, dict):
             changes += [f"{key}.{k}: {then.get(k)!r} then, {now.get(k)!r} now"
                         for k in sorted(then.keys() | now.keys(), key=str) if then.get(k) != now.get(k)]

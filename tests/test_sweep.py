@@ -82,6 +82,23 @@ def test_resume_with_another_config_is_refused_and_changes_nothing(tmp_path):
     assert run_sweep(grown, max_workers=1) == {"total": 2, "skipped": 1, "done": 1, "failed": 0, "running": 0}
 
 
+def test_a_kwarg_added_since_at_its_default_resumes_and_another_value_is_refused(tmp_path):
+    """A trial recorded before the package added a kwarg (here ``observe_filter``) ran as its default does."""
+    sweep = sweep_config(tmp_path, [5.0])
+    assert run_sweep(sweep, max_workers=1)["done"] == 1
+    (trial,) = expand(sweep)
+    folder = tmp_path / "sweep" / "trials" / trial.name
+    config_file = folder / json.loads((folder / "result.json").read_text())["run_dir"] / "config.yml"
+    saved = yaml.safe_load(config_file.read_text())
+    del saved["env_defaults"]["observe_filter"]  # as recorded before the kwarg existed
+    config_file.write_text(yaml.safe_dump(saved))
+    check_unchanged(folder, trial_config(trial, sweep))
+    saved["env_defaults"]["observe_filter"] = True
+    config_file.write_text(yaml.safe_dump(saved))
+    with pytest.raises(ValueError, match="env_defaults.observe_filter: True then, False now"):
+        check_unchanged(folder, trial_config(trial, sweep))
+
+
 @pytest.mark.parametrize("name", ["hopper_reduced", "kuka_height_reduced"])
 def test_the_committed_sweeps_still_match_their_configs(name):
     """So README's reproduction command resumes them (runs saved before configs named their backend too)."""
