@@ -27,7 +27,8 @@ the out folder from every node without a shared filesystem. A trial that raises,
 or node dies, is recorded with its error and retried once; the others go on. A finished trial has
 a ``result.json`` (with the node it ran on and its final metrics): running the sweep again skips
 it (resume) and never overwrites it, and refuses to go on if it finished with another config than
-the one now asked for. Ctrl-C cancels the running trials and keeps every finished one.
+the one now asked for (a kwarg the package added since counts as unchanged at its constructor
+default). Ctrl-C cancels the running trials and keeps every finished one.
 """
 
 from __future__ import annotations
