@@ -63,7 +63,6 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         self.n_joints = self.q_low.shape[0]
         self._zeros = np.zeros(self.n_joints)  # the env copies the command: safe to share
         self.action_space = spaces.Box(-1.0, 1.0, (joints_per_action * self.n_joints,), dtype=np.float32)
-        self._zero_action = np.zeros(self.action_space.shape)
         if not (isinstance(action_filter, (int, float)) and not isinstance(action_filter, bool)
                 and 0.0 < action_filter <= 1.0):
             raise ValueError(f"action_filter is the low-pass's alpha, in (0, 1] (1: no filter), got {action_filter!r}")
@@ -97,7 +96,7 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         """``obs``, with the filter's state appended under ``observe_filter``: shape ``(obs_dim + action_dim,)``."""
         if not self.observe_filter:
             return obs
-        state = self._zero_action if self.filtered_action is None else self.filtered_action
+        state = np.zeros(self.action_space.shape) if self.filtered_action is None else self.filtered_action
         return np.concatenate([obs, state]).astype(obs.dtype)
 
     def action(self, action: np.ndarray) -> dict[str, np.ndarray]:
