@@ -173,6 +173,29 @@ def test_velocity_in_contact_pays_the_velocity_term_only_on_the_table():
         KukaCircleEnv(velocity_in_contact=True)
 
 
+def test_progress_term_pays_the_pace_on_the_table_with_the_same_slope_from_standing_still():
+    env = KukaCircleEnv(reward="kernel", progress_weight=2.0)
+    env.reset(seed=0)
+    cx, cy, radius = env.circle
+    configuration_at(env, np.array([cx, cy + radius, env.table_height]))
+    env._read_state()
+    assert env._force == 0.0 and env._reward_terms()["progress"] == 0.0  # in the air: nothing
+    env._force = 5.0
+    v_des = np.array(env._circle_velocity)
+    for pace, expected in ((0.0, 0.0), (0.5, 1.0), (1.0, 2.0), (3.0, 2.0), (-0.5, -1.0)):
+        env._tip_velocity = tuple(pace * v_des)  # linear in the pace up to it, the wrong way round costs
+        assert env._reward_terms()["progress"] == pytest.approx(expected)
+    env._tip_velocity = (0.0, 0.0, 1.0)  # off the tangent: no progress
+    assert env._reward_terms()["progress"] == pytest.approx(0.0, abs=1e-9)
+    env = KukaCircleEnv(reward="kernel")
+    env.reset(seed=0)
+    assert "progress" not in env._reward_terms()  # left out at weight 0
+    with pytest.raises(ValueError, match="progress_weight must be a finite number >= 0"):
+        KukaCircleEnv(progress_weight=-1.0)
+    with pytest.raises(ValueError, match="progress_weight pays the speed as a fraction of the commanded pace"):
+        KukaCircleEnv(progress_weight=1.0, angular_velocity=0.0)
+
+
 def test_force_sharpness_above_prices_pressing_too_hard():
     env = KukaCircleEnv(reward="kernel", force_sharpness_above=2.0)
     env.reset(seed=0)

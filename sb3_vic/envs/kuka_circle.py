@@ -41,12 +41,13 @@ KUKA_DAMPING = (2.5, 3.0, 1.5, 1.5, 0.27, 0.2, 0.05)
 #: each reward shape's default weight per term (KukaCircleEnv's docstring); the kwarg naming each term
 REWARD_WEIGHTS = {
     "linear": {"distance": 10.0, "velocity": 1.0, "orientation": 1.0, "contact": 1.0, "force": 1.0,
-               "link_contact": 5.0},
+               "link_contact": 5.0, "progress": 0.0},
     "kernel": {"distance": 1.0, "velocity": 1.0, "orientation": 1.0, "contact": 1.0, "force": 1.0,
-               "link_contact": 5.0},
+               "link_contact": 5.0, "progress": 0.0},
 }
 KWARG_OF_TERM = {"distance": "distance_weight", "velocity": "velocity_weight", "orientation": "orientation_weight",
-                 "contact": "contact_bonus", "force": "force_weight", "link_contact": "link_contact_penalty"}
+                 "contact": "contact_bonus", "force": "force_weight", "link_contact": "link_contact_penalty",
+                 "progress": "progress_weight"}
 DISTANCE_SCALE = 0.02  # m, of the kernel reward's distance term
 AUTHORS_FORCE_SHARPNESS_ABOVE = 0.2  # of the kernel reward's force term above the target (below it: 2)
 #: default fixed stiffness per joint, Nm/rad; the variable range is 1/10 to 2x of it
@@ -84,8 +85,12 @@ class KukaCircleEnv(ImpedanceEnv):
     the same share of it on any circle; in contact only, ``contact`` ``w / 2`` and ``force``
     ``w / 2 exp(-s |F - F*| / F*)`` with ``s`` 2 below the target and ``force_sharpness_above``
     (the authors' 0.2) above; ``orientation``
-    and ``link_contact`` as in ``"linear"``. A weight left at None takes its shape's default
-    (``REWARD_WEIGHTS``). ``velocity_in_contact`` (kernel shape only) pays the velocity term only while
+    and ``link_contact`` as in ``"linear"``. In either shape, ``progress_weight`` > 0 adds ``progress``:
+    ``progress_weight * clip(v . v_des / ||v_des||^2, -1, 1)`` while the tool touches the table, the
+    tangential speed as a fraction of the commanded pace, so that the reward's slope towards moving is the
+    same at standing still as on pace (the kernel's velocity term has 0.14 of it there, docs/ARM_TASK.md,
+    section 9); the term is left out of ``info["reward_terms"]`` at weight 0. A weight left at None takes
+    its shape's default (``REWARD_WEIGHTS``). ``velocity_in_contact`` (kernel shape only) pays the velocity term only while
     the tool touches the table, so that circling in the air earns nothing (docs/ARM_TASK.md, section 6).
 
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
@@ -158,6 +163,7 @@ class KukaCircleEnv(ImpedanceEnv):
         contact_bonus: float | None = None,
         force_weight: float | None = None,
         link_contact_penalty: float | None = None,
+        progress_weight: float | None = None,
         velocity_in_contact: bool = False,
         force_sharpness_above: float = AUTHORS_FORCE_SHARPNESS_ABOVE,
         max_joint_velocity: float | None = None,
@@ -180,13 +186,17 @@ class KukaCircleEnv(ImpedanceEnv):
         if reward not in REWARD_WEIGHTS:
             raise ValueError(f"reward must be one of {', '.join(map(repr, REWARD_WEIGHTS))}, got {reward!r}")
         given = {"distance": distance_weight, "velocity": velocity_weight, "orientation": orientation_weight,
-                 "contact": contact_bonus, "force": force_weight, "link_contact": link_contact_penalty}
+                 "contact": contact_bonus, "force": force_weight, "link_contact": link_contact_penalty,
+                 "progress": progress_weight}
         self.force_sharpness_above = nonnegative(force_sharpness_above=force_sharpness_above)["force_sharpness_above"]
         w = nonnegative(**{KWARG_OF_TERM[term]: REWARD_WEIGHTS[reward][term] if value is None else value
                            for term, value in given.items()})
         if reward == "kernel" and angular_velocity == 0:
             raise ValueError("reward='kernel' scales the velocity error by the desired speed, so it needs a "
                              "nonzero angular_velocity; use reward='linear' to hold the tool still")
+        if w["progress_weight"] > 0 and angular_velocity == 0:
+            raise ValueError("progress_weight pays the speed as a fraction of the commanded pace, so it needs a "
+                             "nonzero angular_velocity")
         if self.force_sharpness_above != AUTHORS_FORCE_SHARPNESS_ABOVE and reward != "kernel":
             raise ValueError("force_sharpness_above shapes the kernel reward's force term; reward='linear' "
                              "prices the force error linearly, the same on both sides")
@@ -302,6 +312,9 @@ class KukaCircleEnv(ImpedanceEnv):
         relative_force_error = (self._force - self.target_force) / self.target_force
         shared = {"orientation": -w["orientation"] * (1.0 + axis[2]),  # 1 - cos(angle to straight down)
                   "link_contact": -w["link_contact"] * float(self._other_contact)}
+        if w["progress"] > 0:
+            pace = sum(v * d for v, d in zip(self._tip_velocity, v_des)) / sum(d * d for d in v_des)
+            shared["progress"] = w["progress"] * min(max(pace, -1.0), 1.0) * float(in_contact)
         if self.reward == "kernel":
             sharpness = 2.0 if relative_force_error < 0 else self.force_sharpness_above
             return {"distance": w["distance"] * math.exp(-distance / DISTANCE_SCALE),
