@@ -200,6 +200,12 @@ def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy
     return policy.eval()
 
 
+def robot_observation_width(env: gym.Env) -> int:
+    """The width of the files' ``obs`` input: the observation under the parametrisation, without the
+    filter's state that ``observe_filter`` appends."""
+    return unwrap_wrapper(env, ImpedanceAction).env.observation_space.shape[0]
+
+
 def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[str, Any]:
     """``policy.json``: what a robot-side loop needs to run the exported files."""
     robot, control = env.unwrapped, unwrap_wrapper(env, ImpedanceAction)
@@ -214,7 +220,7 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
         gains = {"kp": 0.0, "kd": 0.0, "tau_ff": "a * tau_max"}
     robot_obs = ("the robot's raw observation, without the filter's state (the files append action_prev)"
                  if control.observe_filter else "the env's raw observation")
-    inputs = {"obs": f"float32 (batch, {control.env.observation_space.shape[0]}): {robot_obs}",
+    inputs = {"obs": f"float32 (batch, {robot_observation_width(env)}): {robot_obs}",
               "q": f"float64 (batch, {robot.n_joints}): "
                    f"{BASE_OF_MAP.get(getattr(control, 'target_map', None), 'ignored (any values)')}"}
     outputs = {name: f"float64 (batch, {robot.n_joints})" for name in OUTPUTS}
@@ -249,8 +255,7 @@ def export(run_dir: Path, out: Path | None = None, model_name: str = "final_mode
         out = out or run_dir / "export"
         out.mkdir(parents=True, exist_ok=True)
         about = description(config, env, stats is not None)
-        robot_obs_dim = unwrap_wrapper(env, ImpedanceAction).env.observation_space.shape[0]
-        inputs = {"obs": torch.zeros(1, robot_obs_dim, dtype=torch.float32),
+        inputs = {"obs": torch.zeros(1, robot_observation_width(env), dtype=torch.float32),
                   "q": torch.zeros(1, env.unwrapped.n_joints, dtype=torch.float64),
                   "action_prev": torch.zeros(1, env.action_space.shape[0], dtype=torch.float64)}
         inputs = {name: inputs[name] for name in about["inputs"]}

@@ -90,8 +90,9 @@ class KukaCircleEnv(ImpedanceEnv):
     tangential speed as a fraction of the commanded pace, so that the reward's slope towards moving is the
     same at standing still as on pace (the kernel's velocity term has 0.14 of it there, docs/ARM_TASK.md,
     section 9); the term is left out of ``info["reward_terms"]`` at weight 0. A weight left at None takes
-    its shape's default (``REWARD_WEIGHTS``). ``velocity_in_contact`` (kernel shape only) pays the velocity term only while
-    the tool touches the table, so that circling in the air earns nothing (docs/ARM_TASK.md, section 6).
+    its shape's default (``REWARD_WEIGHTS``). ``velocity_in_contact`` (kernel shape only) pays the velocity
+    term only while the tool touches the table, so that circling in the air earns nothing (docs/ARM_TASK.md,
+    section 6).
 
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
     (m, within 0.5-1.1, where the arm's random starts reach over the table), ``friction_range``
