@@ -9,10 +9,12 @@
 # Rule, written before the results: run on 5 seeds at 300k if both seeds' final measurements have a
 # force error below 1.5 N with circle progress >= 0.5 and contact >= 90 %, or if either seed's final
 # measurement is solved in at least 3 of its 5 episodes.
+# Result (seeds 0 and 1): finals 3.3 / 2.5 cm, progress 1.24 / 1.27, force 0.79 / 0.52 N, contact 100 %,
+# 0 of 5 solved each (the circle error misses 2 cm) -> the rule's first clause holds: seeds 2-4 added.
 out: sweeps/results/kuka_progress
 algo: sac
 n_timesteps: 300000
-seeds: [0, 1]
+seeds: [0, 1, 2, 3, 4]
 eval_freq: 10000
 eval_episodes: 5
 arms:
