@@ -220,6 +220,21 @@ def test_circle_progress_counts_the_commanded_turns_and_is_part_of_solved():
     assert KukaCircleEnv.circle_progress(quarter, 0.02) == pytest.approx(-1.0)
 
 
+def test_tip_height_and_tool_tilt_explain_the_circle_error():
+    env = KukaCircleEnv()
+    env.reset(seed=0)
+    cx, cy, radius = env.circle
+    configuration_at(env, np.array([cx, cy + radius, env.table_height + 0.03]))
+    env._read_state()
+    info = env._step_info()
+    assert info["tip_height"] == pytest.approx(0.03, abs=0.005)  # on the circle, 3 cm up: all of the error
+    assert info["circle_error"] == pytest.approx(info["tip_height"], abs=0.005)
+    assert info["tool_tilt"] == pytest.approx(0.0, abs=3.0)  # configuration_at points the tool down
+    infos = [{**info, "tool_tilt": 30.0} for _ in range(100)]
+    metrics = KukaCircleEnv.episode_metrics(infos, 0.02)
+    assert metrics["tool_tilt"] == 30.0 and metrics["tip_height"] == pytest.approx(info["tip_height"])
+
+
 def test_reward_signs_and_scripted_beats_random_and_hovering():
     scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
     hovering, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, hover_height=0.05)

@@ -330,9 +330,11 @@ class KukaCircleEnv(ImpedanceEnv):
 
     def _step_info(self) -> dict[str, Any]:
         tip, point = self._tip, self._circle_point
+        tilt = math.degrees(math.acos(min(1.0, max(-1.0, -self._axis[2]))))  # the tool axis against straight down
         return {"table_height": self.table_height, "table_friction": self.table_friction,
                 "table_stiffness": self.table_stiffness, "ee_force": self._force, "target_force": self.target_force,
                 "ee_position": np.array(tip), "circle_error": math.dist(tip, point),
+                "tip_height": tip[2] - self.table_height, "tool_tilt": tilt,
                 "circle_angle": math.atan2(tip[1] - self.circle[1], tip[0] - self.circle[0]),
                 "angular_velocity": self.angular_velocity,
                 "in_contact": self._force > 0.0, "link_contact": self._other_contact}
@@ -342,7 +344,9 @@ class KukaCircleEnv(ImpedanceEnv):
     def episode_metrics(cls, infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
         """Over the episode after its first ``APPROACH_TIME`` seconds: the mean circle error (m), the
         :meth:`circle_progress`, the mean |force error| in contact (N; NaN if never in contact), and the fractions of
-        time the tool touches the table (``in_contact``) and another link does (``link_contact``)."""
+        time the tool touches the table (``in_contact``) and another link does (``link_contact``). Two means that
+        explain the circle error, not part of "solved": ``tip_height``, the tool tip over the table (m; a flat tool
+        tilted onto its rim lifts it), and ``tool_tilt``, the tool axis's angle to straight down (degrees)."""
         after = infos[int(round(APPROACH_TIME / dt)):] or infos
         contact = np.array([info["in_contact"] for info in after])
         force_error = np.abs(np.array([info["ee_force"] - info["target_force"] for info in after]))
@@ -352,6 +356,8 @@ class KukaCircleEnv(ImpedanceEnv):
             "force_error": float(np.mean(force_error[contact])) if contact.any() else float("nan"),
             "in_contact": float(contact.mean()),
             "link_contact": float(np.mean([info["link_contact"] for info in after])),
+            "tip_height": float(np.mean([info["tip_height"] for info in after])),
+            "tool_tilt": float(np.mean([info["tool_tilt"] for info in after])),
         }
 
     @staticmethod
