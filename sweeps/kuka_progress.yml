@@ -11,6 +11,7 @@
 # measurement is solved in at least 3 of its 5 episodes.
 # Result (seeds 0 and 1): finals 3.3 / 2.5 cm, progress 1.24 / 1.27, force 0.79 / 0.52 N, contact 100 %,
 # 0 of 5 solved each (the circle error misses 2 cm) -> the rule's first clause holds: seeds 2-4 added.
+# Seeds 2 and 3: 2.3 / 2.8 cm, 1.24 / 1.19, 0.63 / 0.66 N, 0 of 5 solved. Seed 4 not run yet.
 out: sweeps/results/kuka_progress
 algo: sac
 n_timesteps: 300000
