@@ -230,9 +230,17 @@ def test_tip_height_and_tool_tilt_explain_the_circle_error():
     assert info["tip_height"] == pytest.approx(0.03, abs=0.005)  # on the circle, 3 cm up: all of the error
     assert info["circle_error"] == pytest.approx(info["tip_height"], abs=0.005)
     assert info["tool_tilt"] == pytest.approx(0.0, abs=3.0)  # configuration_at points the tool down
-    infos = [{**info, "tool_tilt": 30.0} for _ in range(100)]
-    metrics = KukaCircleEnv.episode_metrics(infos, 0.02)
-    assert metrics["tool_tilt"] == 30.0 and metrics["tip_height"] == pytest.approx(info["tip_height"])
+    q = configuration_at(env, np.array([cx, cy + radius, env.table_height + 0.03]))
+    q[5] += 0.3  # a6, the wrist's pitch: tilts the tool by about 0.3 rad
+    set_joints(env, q)
+    env._read_state()
+    tilted = env._step_info()
+    assert 12.0 < tilted["tool_tilt"] < 22.0  # 0.3 rad is 17 degrees
+    cos_tilt = np.cos(np.radians(tilted["tool_tilt"]))
+    assert env._reward_terms()["orientation"] == pytest.approx(-(1.0 - cos_tilt))  # the angle the term prices
+    metrics = KukaCircleEnv.episode_metrics([info] * 50 + [tilted] * 50, 0.02)  # the first second left out
+    assert metrics["tool_tilt"] == pytest.approx(tilted["tool_tilt"])
+    assert metrics["tip_height"] == pytest.approx(tilted["tip_height"])
 
 
 def test_reward_signs_and_scripted_beats_random_and_hovering():
