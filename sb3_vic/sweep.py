@@ -238,12 +238,12 @@ def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
     saved.setdefault("backend", "sb3")  # the only backend before runs recorded theirs
     changes = []
     for key in TRIAL_KEYS:
-        if key == "env_defaults" and key not in saved:  # recorded since the arm's default target map changed
-            continue
         then, now = saved.get(key), wanted[key]
-        if key == "env_defaults":  # a kwarg the package added since, at its constructor default, changes nothing
-            defaults = yaml.safe_load(config_yaml(constructor_defaults(wanted["env_id"])))
-            then = {**{k: v for k, v in defaults.items() if k not in then}, **then}
+        if key == "env_defaults":
+            if key not in saved:  # recorded since the arm's default target map changed
+                continue
+            # a kwarg the package added since, at its constructor default, changes nothing
+            then = {**yaml.safe_load(config_yaml(constructor_defaults(wanted["env_id"]))), **then}
         if isinstance(then, dict) and isinstance(now, dict):
             changes += [f"{key}.{k}: {then.get(k)!r} then, {now.get(k)!r} now"
                         for k in sorted(then.keys() | now.keys(), key=str) if then.get(k) != now.get(k)]
