@@ -22,7 +22,7 @@ from stable_baselines3.common.env_util import unwrap_wrapper
 
 import sb3_vic  # noqa: F401  (registers the ids)
 from sb3_vic.config import ConfigError, parse_key_values
-from sb3_vic.envs.kuka_circle import HOME, LWR_JOINT_LIMITS, TOOL_OFFSET, KukaCircleEnv
+from sb3_vic.envs.kuka_circle import HOME, LWR_JOINT_LIMITS, KukaCircleEnv
 from sb3_vic.wrappers import VariableGainPD
 
 DOWN = (1.0, 0.0, 0.0, 0.0)  # quaternion (x, y, z, w): the tool's z axis pointing straight down
@@ -67,12 +67,12 @@ class CircleController:
                 self.depth += self.force_gain * (robot.target_force - robot._force) * robot.dt
             else:  # not yet in contact: reach down
                 self.depth += 0.05 * robot.dt
-            self.depth = float(np.clip(self.depth, -0.02, 0.08))
+            self.depth = float(np.clip(self.depth, -0.02, 0.12))
             z = robot.table_height - self.depth
         target = np.array([cx + radius * np.cos(angle), cy + radius * np.sin(angle), z])
-        flange = target + np.array([0.0, 0.0, TOOL_OFFSET])  # the link frame sits above the tip
+        frame = target + np.array([0.0, 0.0, robot.tip_below_frame])  # the tool link's frame sits above the tip
         q_des = p.calculateInverseKinematics(
-            robot.robot, robot.joint_ids[-1], flange.tolist(), DOWN, lowerLimits=(-LWR_JOINT_LIMITS).tolist(),
+            robot.robot, robot.tool_link, frame.tolist(), DOWN, lowerLimits=(-LWR_JOINT_LIMITS).tolist(),
             upperLimits=LWR_JOINT_LIMITS.tolist(), jointRanges=(2 * LWR_JOINT_LIMITS).tolist(),
             restPoses=HOME.tolist(), maxNumIterations=50, physicsClientId=robot._client)
         return np.concatenate([self.control.target_action(np.array(q_des)), self.gain_action]).astype(np.float32)

@@ -7,7 +7,7 @@ import pytest
 from conftest import rollout
 
 from sb3_vic.envs import KukaCircleEnv
-from sb3_vic.envs.kuka_circle import HOME, KUKA_DAMPING, LWR_JOINT_LIMITS, TOOL_OFFSET
+from sb3_vic.envs.kuka_circle import HOME, KUKA_DAMPING, LWR_JOINT_LIMITS
 from sb3_vic.scripted import DOWN, run_episode
 
 KUKA_IDS = [i for i in __import__("sb3_vic").registered_ids() if "Kuka" in i]
@@ -22,7 +22,7 @@ def configuration_at(env, tip):
     """Joint positions putting the tool tip at ``tip`` (m), pointing down (by IK)."""
     set_joints(env, HOME)
     for _ in range(5):
-        q = p.calculateInverseKinematics(env.robot, env.joint_ids[-1], (tip + [0, 0, TOOL_OFFSET]).tolist(), DOWN,
+        q = p.calculateInverseKinematics(env.robot, env.tool_link, (tip + [0, 0, env.tip_below_frame]).tolist(), DOWN,
                                          restPoses=HOME.tolist(), maxNumIterations=200,
                                          physicsClientId=env._client)
         set_joints(env, q)
@@ -37,7 +37,7 @@ def press(env, force, seconds=1.0):
     info = None
     for _ in range(int(seconds / env.dt)):
         q = env.joint_state()[0]
-        jacobian, _ = p.calculateJacobian(env.robot, env.joint_ids[-1], [0, 0, TOOL_OFFSET], q.tolist(), [0.0] * 7,
+        jacobian, _ = p.calculateJacobian(env.robot, env.tool_link, [0, 0, env.tip_below_frame], q.tolist(), [0.0] * 7,
                                           [0.0] * 7, physicsClientId=env._client)
         tau_ff = np.array(jacobian).T @ np.array([0.0, 0.0, -force])
         info = env.step({"q_des": q_surface, "kp": kp, "kd": np.array(KUKA_DAMPING) * np.sqrt(kp), "tau_ff": tau_ff})[4]
@@ -83,6 +83,22 @@ def test_table_stiffness_sets_penetration():
     rigid = KukaCircleEnv()
     rigid.reset(seed=0)
     assert rigid.table_height - press(rigid, 10.0)["ee_position"][2] < 0.002
+
+
+def test_sphere_tool_touches_at_one_point_so_the_table_is_as_stiff_as_set():
+    """With ``tool="sphere"`` the force is k times the tip's depth, down to the softest table of the
+    stiffness range, and the flange stays off the table; the scripted controller still solves."""
+    for k in (50.0, 400.0):
+        env = KukaCircleEnv(stiffness_range=(k, k), tool="sphere")
+        env.reset(seed=0)
+        info = press(env, 5.0, seconds=2.0)
+        points = p.getContactPoints(env.robot, env._table, physicsClientId=env._client)
+        assert len(points) == 1 and points[0][3] == env.tool_link and not info["link_contact"]
+        assert info["ee_force"] == pytest.approx(-k * info["tip_height"], rel=0.05)
+    _, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, env_kwargs={"tool": "sphere"})
+    assert KukaCircleEnv.solved(KukaCircleEnv.episode_metrics(infos, env.dt))
+    with pytest.raises(ValueError, match="tool must be one of 'flange', 'sphere', got 'pen'"):
+        KukaCircleEnv(tool="pen")
 
 
 @pytest.mark.parametrize("kind, key, low, high", [
@@ -295,10 +311,12 @@ def test_table_heights_out_of_reach_are_refused_and_the_edges_start_over_the_tab
     """Above 1.1 m most random starts missed the table band; the last draw was kept, silently."""
     with pytest.raises(ValueError, match=r"table_height_range must be a finite pair with 0.5 <= low <= high <= 1.1"):
         KukaCircleEnv(table_height_range=(0.8, 1.2))
-    for height in (0.5, 1.1):  # the edges, where the fewest draws are accepted (7 % and 5 %)
-        env = KukaCircleEnv(table_height_range=(height, height))
+    with pytest.raises(ValueError, match=r"table_height_range must be a finite pair with 0.5 <= low <= high <= 1.0"):
+        KukaCircleEnv(table_height_range=(0.8, 1.05), tool="sphere")
+    for tool, height in (("flange", 0.5), ("flange", 1.1), ("sphere", 1.0)):  # where the fewest draws are accepted
+        env = KukaCircleEnv(table_height_range=(height, height), tool=tool)
         for seed in range(40):
             env.reset(seed=seed)
-            assert 0.03 < env.tool_pose()[0][2] - height < 0.25, (height, seed)
+            assert 0.03 < env.tool_pose()[0][2] - height < 0.25, (tool, height, seed)
         env.close()
 

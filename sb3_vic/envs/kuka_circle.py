@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import hashlib
 import math
+import os
+import tempfile
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -21,15 +25,23 @@ LWR_VELOCITY_LIMITS = np.deg2rad([110.0, 110.0, 128.0, 128.0, 204.0, 184.0, 184.
 
 BASE_HEIGHT = 0.5  # m, the arm stands on a pedestal so that 0.8-1.0 m tables are in reach
 HOME = np.array([0.0, 0.6, 0.0, -1.4, 0.0, 1.1, 0.0])  # rad: the tool points down over the table
-TOOL_OFFSET = 0.045  # m, from the last link's frame to the tool tip, along the link's z axis
-TABLE_HALF_EXTENTS = (0.3, 0.4, 0.02)  # m
+TOOL_OFFSET = 0.045  # m, from the last link's frame to the flange's face (the flat tool's tip), along its z axis
+#: the ``tool="sphere"`` stylus: a sphere of this radius (m) whose centre sits SPHERE_TOOL_LENGTH (m) beyond the
+#: flange's face along the last link's axis, so that it, not the 5 cm flange rim, touches the table up to about 60 deg
+#: of tilt; light (SPHERE_TOOL_MASS, kg), and gravity compensation includes it
+SPHERE_TOOL_RADIUS = 0.015
+SPHERE_TOOL_LENGTH = 0.12
+SPHERE_TOOL_MASS = 0.05
+TOOLS = ("flange", "sphere")
+TABLE_HALF_EXTENTS = (0.3, 0.4, 0.15)  # m: 30 cm thick, deeper than a 5 N press sinks a 50 N/m table
 TABLE_CENTER_XY = (0.6, 0.0)  # m
 DEFAULT_TARGET_FORCE = 5.0  # N
 APPROACH_TIME = 1.0  # s: the metrics leave out an episode's first second, in which the tool reaches the table
-#: m; above it the arm's random starts rarely hold the tool 3-25 cm over the table (4.8 % of the
-#: draws at 1.1 m, 58 % at 0.8 m, 7 % at 0.5 m; at 1.2 m 19 of 20 resets found none in 100 draws)
-MAX_TABLE_HEIGHT = 1.1
-START_DRAWS = 1000  # at most, per reset: all fail with probability < 1e-20 at 0.5 and at 1.1 m
+#: m, per tool; above it the arm's random starts rarely hold the tool tip 3-25 cm over the table (flange: 4.8 %
+#: of the draws at 1.1 m, 58 % at 0.8 m, 7 % at 0.5 m, and at 1.2 m 19 of 20 resets found none in 100 draws;
+#: the sphere's tip hangs 13.5 cm lower: 3.3 % at 1.0 m, 0.75 % at 1.05 m, 38 % at 0.5 m)
+MAX_TABLE_HEIGHT = {"flange": 1.1, "sphere": 1.0}
+START_DRAWS = 1000  # at most, per reset: all fail with probability < 1e-14 at 0.5 m and at each tool's maximum
 
 #: the six circles (centre x, centre y, radius; m) of the ``circle`` kwarg
 CIRCLES = ((0.55, 0.0, 0.10), (0.65, 0.0, 0.10), (0.60, 0.10, 0.08),
@@ -52,6 +64,48 @@ DISTANCE_SCALE = 0.02  # m, of the kernel reward's distance term
 AUTHORS_FORCE_SHARPNESS_ABOVE = 0.2  # of the kernel reward's force term above the target (below it: 2)
 #: default fixed stiffness per joint, Nm/rad; the variable range is 1/10 to 2x of it
 KUKA_KP = (300.0, 300.0, 150.0, 150.0, 50.0, 30.0, 10.0)
+
+
+def sphere_tool_urdf() -> str:
+    """Path of pybullet's ``kuka_iiwa`` model with the ``"sphere"`` stylus fixed to its last link (written
+    once to the temp directory, named by its content's hash, with absolute mesh paths into pybullet_data)."""
+    model = Path(pybullet_data.getDataPath()) / "kuka_iiwa"
+    centre = TOOL_OFFSET + SPHERE_TOOL_LENGTH
+    inertia = 0.4 * SPHERE_TOOL_MASS * SPHERE_TOOL_RADIUS ** 2
+    stylus = f"""
+  <joint name="sphere_tool_joint" type="fixed">
+    <parent link="lbr_iiwa_link_7"/>
+    <child link="sphere_tool"/>
+    <origin rpy="0 0 0" xyz="0 0 {centre}"/>
+  </joint>
+  <link name="sphere_tool">
+    <inertial>
+      <origin rpy="0 0 0" xyz="0 0 0"/>
+      <mass value="{SPHERE_TOOL_MASS}"/>
+      <inertia ixx="{inertia}" ixy="0" ixz="0" iyy="{inertia}" iyz="0" izz="{inertia}"/>
+    </inertial>
+    <visual>
+      <origin rpy="0 0 0" xyz="0 0 {-SPHERE_TOOL_LENGTH / 2}"/>
+      <geometry><cylinder length="{SPHERE_TOOL_LENGTH}" radius="0.006"/></geometry>
+      <material name="Grey"/>
+    </visual>
+    <visual>
+      <geometry><sphere radius="{SPHERE_TOOL_RADIUS}"/></geometry>
+      <material name="Grey"/>
+    </visual>
+    <collision>
+      <geometry><sphere radius="{SPHERE_TOOL_RADIUS}"/></geometry>
+    </collision>
+  </link>
+</robot>"""
+    text = (model / "model.urdf").read_text().replace('filename="meshes/', f'filename="{model}/meshes/')
+    text = text.replace("</robot>", stylus, 1)
+    path = Path(tempfile.gettempdir()) / f"sb3_vic_kuka_sphere_tool_{hashlib.sha1(text.encode()).hexdigest()[:12]}.urdf"
+    if not path.exists():  # written to a unique name, then renamed: processes starting together never read half a file
+        with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".urdf", delete=False) as file:
+            file.write(text)
+        os.replace(file.name, path)
+    return str(path)
 
 
 class KukaCircleEnv(ImpedanceEnv):
@@ -95,18 +149,24 @@ class KukaCircleEnv(ImpedanceEnv):
     section 6).
 
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
-    (m, within 0.5-1.1, where the arm's random starts reach over the table), ``friction_range``
-    (Coulomb coefficient) and ``stiffness_range`` (N/m; the contact damping is set to
-    ``2 sqrt(k * 1 kg)``). pybullet applies the stiffness at each contact point, and the flat
-    tool rests on up to four, so under the tool the table is up to 4k stiff.
+    (m, within 0.5 and ``MAX_TABLE_HEIGHT[tool]``, where the arm's random starts reach over the table),
+    ``friction_range`` (Coulomb coefficient) and ``stiffness_range`` (N/m; the contact damping is set to
+    ``2 sqrt(k * 1 kg)``). pybullet applies the stiffness at each contact point.
     Left at None, the table is 0.9 m high, friction 0.5 and rigid (``info["table_stiffness"]``
     is then ``inf``).
+
+    The tool (``tool``): ``"flange"``, the last link's flat 10 cm face, whose tip is the face's centre
+    (tilted onto its rim, the tip lifts off the table; each of up to four contact points carries k times
+    its depth, so a flat press stiffens a soft table up to 4x, and at 50-100 N/m the wrist sinks onto the
+    table); or ``"sphere"``, a 1.5 cm sphere on a 12 cm stylus, whose tip is its lowest point, touching
+    the table at one point whatever the tilt, so that the table is as stiff as set.
 
     Args:
         circle: which of the six ``CIRCLES`` to draw (0-5).
         target_force: desired normal force, N.
         angular_velocity: of the tool around the circle, rad/s (counter-clockwise > 0).
         reward: the reward's shape, ``"linear"`` or ``"kernel"`` (above).
+        tool: ``"flange"`` or ``"sphere"`` (above).
         decimation: physics steps per env step.
         episode_duration: s.
         max_joint_velocity: the motors' no-load speed, rad/s, for a torque-speed envelope (None: none).
@@ -170,15 +230,21 @@ class KukaCircleEnv(ImpedanceEnv):
         max_joint_velocity: float | None = None,
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
+        tool: str = "flange",
         render_mode: str | None = None,
     ) -> None:
+        if tool not in TOOLS:
+            raise ValueError(f"tool must be one of {', '.join(map(repr, TOOLS))}, got {tool!r}")
+        self.tool = tool
+        #: m: how far the tool link's frame sits above the tip when the tool points straight down
+        self.tip_below_frame = SPHERE_TOOL_RADIUS if tool == "sphere" else TOOL_OFFSET
         if isinstance(circle, bool) or circle not in range(len(CIRCLES)):
             raise ValueError(f"circle must be one of 0-{len(CIRCLES) - 1}, got {circle!r}")
         if not (np.isfinite(target_force) and target_force > 0):
             raise ValueError(f"target_force must be a positive number of newtons, got {target_force!r}")
         if not np.isfinite(angular_velocity):
             raise ValueError(f"angular_velocity must be finite, got {angular_velocity!r}")
-        ranges = {"table_height_range": (table_height_range, 0.5, MAX_TABLE_HEIGHT),
+        ranges = {"table_height_range": (table_height_range, 0.5, MAX_TABLE_HEIGHT[tool]),
                   "friction_range": (friction_range, 0.0, np.inf), "stiffness_range": (stiffness_range, 1e-6, np.inf)}
         self.ranges = {name: None if value is None else ordered_pair(name, value, minimum, maximum)
                        for name, (value, minimum, maximum) in ranges.items()}
@@ -219,8 +285,8 @@ class KukaCircleEnv(ImpedanceEnv):
     # --- world --------------------------------------------------------------------------
     def _build_world(self) -> tuple[int, list[int]]:
         cid = self._client
-        robot = p.loadURDF(f"{pybullet_data.getDataPath()}/kuka_iiwa/model.urdf", basePosition=(0, 0, BASE_HEIGHT),
-                           useFixedBase=True, physicsClientId=cid)
+        urdf = sphere_tool_urdf() if self.tool == "sphere" else f"{pybullet_data.getDataPath()}/kuka_iiwa/model.urdf"
+        robot = p.loadURDF(urdf, basePosition=(0, 0, BASE_HEIGHT), useFixedBase=True, physicsClientId=cid)
         joint_ids = list(range(7))
         p.setJointMotorControlArray(robot, joint_ids, p.VELOCITY_CONTROL, forces=[0.0] * 7, physicsClientId=cid)
         for j in joint_ids:
@@ -230,7 +296,7 @@ class KukaCircleEnv(ImpedanceEnv):
         visual = p.createVisualShape(p.GEOM_BOX, halfExtents=TABLE_HALF_EXTENTS, rgbaColor=(0.6, 0.45, 0.3, 1.0),
                                      physicsClientId=cid)
         self._table = p.createMultiBody(0.0, shape, visual, physicsClientId=cid)
-        self._tool = joint_ids[-1]
+        self.tool_link = 7 if self.tool == "sphere" else joint_ids[-1]  # the stylus hangs on a fixed joint
         self._zeros = [0.0] * 7
         self._force = 0.0
         self._other_contact = False
@@ -263,11 +329,14 @@ class KukaCircleEnv(ImpedanceEnv):
 
     # --- kinematics and contact ---------------------------------------------------------
     def _tool_lists(self) -> tuple[list[float], tuple[float, ...], tuple[float, ...]]:
-        """Tool tip position (m, world frame), tool axis (unit vector) and the last link's
+        """Tool tip position (m, world frame), tool axis (unit vector) and the tool link's
         velocity (m/s), each of 3 floats."""
-        state = p.getLinkState(self.robot, self._tool, computeLinkVelocity=True, computeForwardKinematics=True,
+        state = p.getLinkState(self.robot, self.tool_link, computeLinkVelocity=True, computeForwardKinematics=True,
                                physicsClientId=self._client)
         axis = p.getMatrixFromQuaternion(state[5])[2::3]  # the rotation matrix's third column
+        if self.tool == "sphere":  # the sphere's lowest point
+            x, y, z = state[4]
+            return [x, y, z - SPHERE_TOOL_RADIUS], axis, state[6]
         return [x + TOOL_OFFSET * a for x, a in zip(state[4], axis)], axis, state[6]
 
     def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
@@ -287,7 +356,7 @@ class KukaCircleEnv(ImpedanceEnv):
     def _measure_contacts(self) -> None:
         self._force, self._other_contact = 0.0, False
         for contact in p.getContactPoints(self.robot, self._table, physicsClientId=self._client):
-            if contact[3] == self._tool:
+            if contact[3] == self.tool_link:
                 self._force += contact[9]
             else:
                 self._other_contact = True
