@@ -259,6 +259,19 @@ def test_tip_height_and_tool_tilt_explain_the_circle_error():
     assert metrics["tip_height"] == pytest.approx(tilted["tip_height"])
 
 
+def test_circle_error_counts_the_height_above_a_soft_table_but_not_the_depth_into_it():
+    """5 N sinks a 50 N/m table 10 cm: pressed on the circle, the tip is on it; 3 cm beside it, 3 cm off."""
+    point = [0.65, 0.0, 0.9]
+    assert KukaCircleEnv.circle_error([0.65, 0.0, 0.8], point) == 0.0
+    assert KukaCircleEnv.circle_error([0.68, 0.0, 0.8], point) == pytest.approx(0.03)
+    assert KukaCircleEnv.circle_error([0.68, 0.0, 0.94], point) == pytest.approx(0.05)
+    env = KukaCircleEnv(stiffness_range=(50.0, 50.0), tool="sphere")
+    env.reset(seed=0)
+    info = press(env, 5.0, seconds=2.0)
+    assert info["tip_height"] < -0.05 and info["circle_error"] < 0.01
+    assert env._reward_terms()["distance"] == pytest.approx(-env.weights["distance"] * info["circle_error"])
+
+
 def test_reward_signs_and_scripted_beats_random_and_hovering():
     scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
     hovering, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, hover_height=0.05)

@@ -123,7 +123,7 @@ class KukaCircleEnv(ImpedanceEnv):
     ``"linear"``, each zero at its ideal:
 
     - ``distance``: ``-distance_weight * d``, ``d`` the tool tip's distance to the closest
-      point of the circle (m);
+      point of the circle, not counting its depth below the table surface (m, :meth:`circle_error`);
     - ``velocity``: ``-velocity_weight * ||v - v_des||``, ``v_des`` the tangential velocity of
       constant angular velocity ``angular_velocity`` at that point (m/s);
     - ``orientation``: ``-orientation_weight * (1 - cos a)``, ``a`` the tool axis's angle to
@@ -353,6 +353,13 @@ class KukaCircleEnv(ImpedanceEnv):
         speed = self.angular_velocity * radius
         return [cx + radius * ux, cy + radius * uy, self.table_height], [-uy * speed, ux * speed, 0.0]
 
+    @staticmethod
+    def circle_error(tip: Sequence[float], point: Sequence[float]) -> float:
+        """The tip's distance (m) to the circle's closest ``point`` on the table surface, counting the tip's
+        height above the surface but not its depth below it: a soft table gives way under the force
+        target (5 N sinks a 50 N/m table 10 cm), and that is the force term's business."""
+        return math.hypot(tip[0] - point[0], tip[1] - point[1], max(tip[2] - point[2], 0.0))
+
     def _measure_contacts(self) -> None:
         self._force, self._other_contact = 0.0, False
         for contact in p.getContactPoints(self.robot, self._table, physicsClientId=self._client):
@@ -369,6 +376,7 @@ class KukaCircleEnv(ImpedanceEnv):
         self._measure_contacts()
         self._tip, self._axis, self._tip_velocity = self._tool_lists()
         self._circle_point, self._circle_velocity = self.closest_circle_point(self._tip)
+        self._circle_error = self.circle_error(self._tip, self._circle_point)
 
     # --- observation and reward ---------------------------------------------------------
     def _observe(self) -> np.ndarray:
@@ -376,9 +384,9 @@ class KukaCircleEnv(ImpedanceEnv):
 
     def _reward_terms(self) -> dict[str, float]:
         w = self.weights
-        tip, axis, point, v_des = self._tip, self._axis, self._circle_point, self._circle_velocity
+        axis, v_des, distance = self._axis, self._circle_velocity, self._circle_error
         in_contact = self._force > 0.0
-        distance, velocity_error = math.dist(tip, point), math.dist(self._tip_velocity, v_des)
+        velocity_error = math.dist(self._tip_velocity, v_des)
         relative_force_error = (self._force - self.target_force) / self.target_force
         shared = {"orientation": -w["orientation"] * (1.0 + axis[2]),  # 1 - cos(angle to straight down)
                   "link_contact": -w["link_contact"] * float(self._other_contact)}
@@ -398,11 +406,11 @@ class KukaCircleEnv(ImpedanceEnv):
                 **shared}
 
     def _step_info(self) -> dict[str, Any]:
-        tip, point = self._tip, self._circle_point
+        tip = self._tip
         tilt = math.degrees(math.acos(min(1.0, max(-1.0, -self._axis[2]))))  # the tool axis against straight down
         return {"table_height": self.table_height, "table_friction": self.table_friction,
                 "table_stiffness": self.table_stiffness, "ee_force": self._force, "target_force": self.target_force,
-                "ee_position": np.array(tip), "circle_error": math.dist(tip, point),
+                "ee_position": np.array(tip), "circle_error": self._circle_error,
                 "tip_height": tip[2] - self.table_height, "tool_tilt": tilt,
                 "circle_angle": math.atan2(tip[1] - self.circle[1], tip[0] - self.circle[0]),
                 "angular_velocity": self.angular_velocity,
