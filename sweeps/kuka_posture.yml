@@ -11,10 +11,12 @@
 # at least 3 of its 5 episodes, or if both seeds' finals have a circle error below 2 cm with a force error
 # below 1.5 N, circle progress >= 0.5 and contact >= 90 %. Otherwise the two levers are recorded as not
 # enough, and the next pilot is the sphere tool tip.
+# Result (seeds 0 and 1): finals solved in 5 of 5 episodes each (circle error 0.8 / 1.4 cm, progress 0.95 /
+# 1.35, force error 1.11 / 0.81 N, contact 100 %, tilt 7 / 13 deg) -> the rule holds: seeds 2-4 added.
 out: sweeps/results/kuka_posture
 algo: sac
 n_timesteps: 300000
-seeds: [0, 1]
+seeds: [0, 1, 2, 3, 4]
 eval_freq: 10000
 eval_episodes: 5
 arms:
