@@ -54,7 +54,7 @@ from rich.table import Table
 
 from sb3_vic.config import ConfigError, is_int, load_yaml
 from sb3_vic.registration import constructor_defaults
-from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, read_run_config
+from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, env_kwargs_of, read_run_config
 
 RESULT = "result.json"
 FINAL_SEED = 10_000  # env seeds of a finished trial's final measurement, apart from training's and evaluation's
@@ -222,28 +222,32 @@ def start_ray(address: str | None, local_cpus: int) -> None:
         ray.init(address="local", num_cpus=local_cpus, include_dashboard=False, log_to_driver=False)
 
 
-TRIAL_KEYS = ("algo", "backend", "env_id", "seed", "env_kwargs", "env_defaults", "hyperparams")
+#: what must match for a finished trial to count in a resumed sweep; ``env`` is the env the trial ran with
+TRIAL_KEYS = ("algo", "backend", "env_id", "seed", "env", "hyperparams")
 
 
 def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
     """ConfigError if the finished trial in ``folder`` ran with another config than ``config``.
 
     A trial's folder name holds only its arm and seed, so without this check a resumed sweep
-    with, say, another ``n_timesteps`` would skip the old trials and mix them into the new one."""
+    with, say, another ``n_timesteps`` would skip the old trials and mix them into the new one.
+    The env is compared as it ran, the id's defaults with the given kwargs on top: a package default
+    that changed since, where the sweep sets that kwarg, changes nothing, and so does a kwarg the
+    package added since, at its constructor default."""
     record = json.loads((folder / RESULT).read_text())
     run_dir = folder / record["run_dir"]
     if not (run_dir / CONFIG).is_file():  # not written by sb3_vic.train: nothing to compare with
         return
     saved, wanted = read_run_config(run_dir), yaml.safe_load(config_yaml(config))
     saved.setdefault("backend", "sb3")  # the only backend before runs recorded theirs
+    if "env_defaults" in saved:  # recorded since the arm's default target map changed
+        added = yaml.safe_load(config_yaml(constructor_defaults(wanted["env_id"])))
+        saved["env"], wanted["env"] = {**added, **env_kwargs_of(saved)}, env_kwargs_of(wanted)
+    else:
+        saved["env"], wanted["env"] = saved.get("env_kwargs") or {}, wanted["env_kwargs"]
     changes = []
     for key in TRIAL_KEYS:
         then, now = saved.get(key), wanted[key]
-        if key == "env_defaults":
-            if key not in saved:  # recorded since the arm's default target map changed
-                continue
-            # a kwarg the package added since, at its constructor default, changes nothing
-            then = {**yaml.safe_load(config_yaml(constructor_defaults(wanted["env_id"]))), **then}
         if isinstance(then, dict) and isinstance(now, dict):
             changes += [f"{key}.{k}: {then.get(k)!r} then, {now.get(k)!r} now"
                         for k in sorted(then.keys() | now.keys(), key=str) if then.get(k) != now.get(k)]

@@ -95,7 +95,25 @@ def test_a_kwarg_added_since_at_its_default_resumes_and_another_value_is_refused
     check_unchanged(folder, trial_config(trial, sweep))
     saved["env_defaults"]["observe_filter"] = True
     config_file.write_text(yaml.safe_dump(saved))
-    with pytest.raises(ValueError, match="env_defaults.observe_filter: True then, False now"):
+    with pytest.raises(ValueError, match="env.observe_filter: True then, False now"):
+        check_unchanged(folder, trial_config(trial, sweep))
+
+
+def test_a_default_changed_since_resumes_where_the_sweep_sets_that_kwarg(tmp_path):
+    """What must match is the env a trial ran with: its recorded defaults with its given kwargs on top."""
+    sweep = sweep_config(tmp_path, [5.0])
+    assert run_sweep(sweep, max_workers=1)["done"] == 1
+    (trial,) = expand(sweep)
+    folder = tmp_path / "sweep" / "trials" / trial.name
+    config_file = folder / json.loads((folder / "result.json").read_text())["run_dir"] / "config.yml"
+    saved = yaml.safe_load(config_file.read_text())
+    assert saved["env_kwargs"]["kp"] == 5.0
+    saved["env_defaults"]["kp"] = 3.0  # the package's default then; the sweep gave 5 then and now
+    config_file.write_text(yaml.safe_dump(saved))
+    check_unchanged(folder, trial_config(trial, sweep))
+    saved["env_defaults"]["decimation"] = 8  # a default the sweep does not set: the env differed
+    config_file.write_text(yaml.safe_dump(saved))
+    with pytest.raises(ValueError, match="env.decimation: 8 then, 16 now"):
         check_unchanged(folder, trial_config(trial, sweep))
 
 

@@ -4,6 +4,9 @@ n_timesteps: 300000
 seeds:
 - 0
 - 1
+- 2
+- 3
+- 4
 eval_freq: 10000
 eval_episodes: 5
 arms:
