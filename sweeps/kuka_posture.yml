@@ -13,6 +13,8 @@
 # enough, and the next pilot is the sphere tool tip.
 # Result (seeds 0 and 1): finals solved in 5 of 5 episodes each (circle error 0.8 / 1.4 cm, progress 0.95 /
 # 1.35, force error 1.11 / 0.81 N, contact 100 %, tilt 7 / 13 deg) -> the rule holds: seeds 2-4 added.
+# Rule for the default, written before seeds 2-4's results: this env becomes the arm ids' default reward if
+# the finals of at least 4 of the 5 seeds are solved in at least 3 of their 5 episodes (issue 13's goal).
 out: sweeps/results/kuka_posture
 algo: sac
 n_timesteps: 300000
