@@ -179,7 +179,7 @@ def register_robot(task: str, env_class: type[ImpedanceEnv], env_kwargs: dict[st
                    tracking: bool = True) -> list[str]:
     """Register ``task``'s ids: ``env_class`` under each parametrisation (and with the tracking reward).
 
-    The ids get the robot's ``control_defaults`` and ``env_kwargs`` as their default kwargs.
+    The ids get the robot's ``task_defaults``, ``env_kwargs`` and ``control_defaults`` as their default kwargs.
     Returns the ids. ValueError, naming the missing piece, if ``env_class`` is not a complete
     robot (``sb3_vic.envs.base.ROBOT_PIECES``), or if ``task`` is taken by another robot.
     """
@@ -200,7 +200,8 @@ def register_robot(task: str, env_class: type[ImpedanceEnv], env_kwargs: dict[st
         setattr(module, creator, partial(make_env, task, control, with_tracking))
         if id_ not in gym.registry:
             defaults = env_class.control_defaults
-            kwargs = {**new.env_kwargs, **defaults[control], **(defaults["Tracking"] if with_tracking else {})}
+            kwargs = {**env_class.task_defaults, **new.env_kwargs, **defaults[control],
+                      **(defaults["Tracking"] if with_tracking else {})}
             gym.register(id_, entry_point=f"{__name__}:{creator}", kwargs=kwargs)
     return [env_id(*variant) for variant in _variants(task)]
 

@@ -168,7 +168,7 @@ def test_kernel_reward_is_bounded_and_peaks_at_each_ideal():
     configuration_at(env, np.array([cx, cy + radius, env.table_height + 0.02]))
     env._read_state()
     assert env._reward_terms()["distance"] == pytest.approx(np.exp(-1.0), rel=0.05)  # 2 cm: the kernel's scale
-    with pytest.raises(ValueError, match="reward must be one of 'linear', 'kernel', got 'exp'"):
+    with pytest.raises(ValueError, match="reward must be one of 'linear', 'kernel', 'tuned', got 'exp'"):
         KukaCircleEnv(reward="exp")
     with pytest.raises(ValueError, match="needs a nonzero angular_velocity"):
         KukaCircleEnv(reward="kernel", angular_velocity=0.0)
@@ -210,6 +210,23 @@ def test_progress_term_pays_the_pace_on_the_table_with_the_same_slope_from_stand
         KukaCircleEnv(progress_weight=-1.0)
     with pytest.raises(ValueError, match="progress_weight pays the speed as a fraction of the commanded pace"):
         KukaCircleEnv(progress_weight=1.0, angular_velocity=0.0)
+
+
+def test_the_ids_pose_the_tuned_kernel_reward_and_it_ranks_scripted_over_hovering_and_random():
+    """``"tuned"`` is the kernel shape paid in contact (docs/ARM_TASK.md, section 11); a constructed env keeps
+    the constructor's linear shape, and one kwarg gives an id the linear shape back."""
+    env = gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0").unwrapped
+    assert env.reward == "tuned" and env.velocity_in_contact and env.force_sharpness_above == 2.0
+    assert env.weights == {"distance": 3.0, "velocity": 3.0, "orientation": 5.0, "contact": 1.0, "force": 4.0,
+                           "link_contact": 5.0, "progress": 2.0}
+    assert KukaCircleEnv().reward == "linear"
+    linear = gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0", reward="linear").unwrapped
+    assert not linear.velocity_in_contact and linear.weights["progress"] == 0.0
+    scripted, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
+    hovering, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, hover_height=0.05)
+    _, random_rewards, _ = rollout(gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0"),
+                                   np.random.default_rng(0).uniform(-1, 1, (250, 14)))
+    assert scripted > hovering + 500 and scripted > random_rewards.sum() + 500
 
 
 def test_force_sharpness_above_prices_pressing_too_hard():
@@ -273,9 +290,10 @@ def test_circle_error_counts_the_height_above_a_soft_table_but_not_the_depth_int
 
 
 def test_reward_signs_and_scripted_beats_random_and_hovering():
-    scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
-    hovering, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, hover_height=0.05)
-    random_env = gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0")
+    linear = {"reward": "linear"}
+    scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, env_kwargs=linear)
+    hovering, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, env_kwargs=linear, hover_height=0.05)
+    random_env = gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0", **linear)
     _, random_rewards, random_infos = rollout(random_env, np.random.default_rng(0).uniform(-1, 1, (250, 14)))
     for info in infos + random_infos:
         t = info["reward_terms"]

@@ -79,6 +79,9 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     nominal_posture: ClassVar[tuple[float, ...]]
     #: default kwargs of each parametrisation ("Torque", "FixedGain", "VariableGain") and of "Tracking"
     control_defaults: ClassVar[dict[str, dict[str, Any]]]
+    #: robot kwargs that every registered id of the robot takes as its defaults, over the constructor's (the
+    #: task as the package poses it; a constructed env keeps the constructor's)
+    task_defaults: ClassVar[dict[str, Any]] = {}
     #: ``evaluate --reality-gap``: actuator perturbations (:mod:`~sb3_vic.envs.actuators`) by label
     reality_gaps: ClassVar[dict[str, dict[str, Any]]] = {
         "delay 1 step": {"actuator": {"delay": 1}}, "delay 4 steps": {"actuator": {"delay": 4}},

@@ -56,12 +56,17 @@ REWARD_WEIGHTS = {
                "link_contact": 5.0, "progress": 0.0},
     "kernel": {"distance": 1.0, "velocity": 1.0, "orientation": 1.0, "contact": 1.0, "force": 1.0,
                "link_contact": 5.0, "progress": 0.0},
+    "tuned": {"distance": 3.0, "velocity": 3.0, "orientation": 5.0, "contact": 1.0, "force": 4.0,
+              "link_contact": 5.0, "progress": 2.0},
 }
 KWARG_OF_TERM = {"distance": "distance_weight", "velocity": "velocity_weight", "orientation": "orientation_weight",
                  "contact": "contact_bonus", "force": "force_weight", "link_contact": "link_contact_penalty",
                  "progress": "progress_weight"}
 DISTANCE_SCALE = 0.02  # m, of the kernel reward's distance term
 AUTHORS_FORCE_SHARPNESS_ABOVE = 0.2  # of the kernel reward's force term above the target (below it: 2)
+#: the kernel shapes' defaults of ``velocity_in_contact`` and ``force_sharpness_above``
+KERNEL_FLAGS = {"kernel": {"velocity_in_contact": False, "force_sharpness_above": AUTHORS_FORCE_SHARPNESS_ABOVE},
+                "tuned": {"velocity_in_contact": True, "force_sharpness_above": 2.0}}
 #: default fixed stiffness per joint, Nm/rad; the variable range is 1/10 to 2x of it
 KUKA_KP = (300.0, 300.0, 150.0, 150.0, 50.0, 30.0, 10.0)
 
@@ -119,7 +124,7 @@ class KukaCircleEnv(ImpedanceEnv):
     Observation (15,): 7 joint positions (rad), 7 joint velocities (rad/s), and the normal
     force the tool measures from the table (N).
 
-    Reward terms per env step (``info["reward_terms"]``), in one of two shapes (``reward``).
+    Reward terms per env step (``info["reward_terms"]``), in one of three shapes (``reward``).
     ``"linear"``, each zero at its ideal:
 
     - ``distance``: ``-distance_weight * d``, ``d`` the tool tip's distance to the closest
@@ -139,14 +144,17 @@ class KukaCircleEnv(ImpedanceEnv):
     the same share of it on any circle; in contact only, ``contact`` ``w / 2`` and ``force``
     ``w / 2 exp(-s |F - F*| / F*)`` with ``s`` 2 below the target and ``force_sharpness_above``
     (the authors' 0.2) above; ``orientation``
-    and ``link_contact`` as in ``"linear"``. In either shape, ``progress_weight`` > 0 adds ``progress``:
+    and ``link_contact`` as in ``"linear"``. ``"tuned"``, the registered ids' default: the kernel shape
+    with the velocity paid only in contact, ``force_sharpness_above`` 2 and the weights distance 3,
+    velocity 3, orientation 5, force 4 and progress 2, with which SAC solves ``KukaCircleHeight`` with
+    variable gains at 300k steps (docs/ARM_TASK.md, section 11). In any shape, ``progress_weight`` > 0 adds ``progress``:
     ``progress_weight * clip(v . v_des / ||v_des||^2, -1, 1)`` while the tool touches the table, the
     tangential speed as a fraction of the commanded pace, so that the reward's slope towards moving is the
     same at standing still as on pace (the kernel's velocity term has 0.14 of it there, docs/ARM_TASK.md,
     section 9); the term is left out of ``info["reward_terms"]`` at weight 0. A weight left at None takes
-    its shape's default (``REWARD_WEIGHTS``). ``velocity_in_contact`` (kernel shape only) pays the velocity
-    term only while the tool touches the table, so that circling in the air earns nothing (docs/ARM_TASK.md,
-    section 6).
+    its shape's default (``REWARD_WEIGHTS``), and so do ``velocity_in_contact`` and ``force_sharpness_above``
+    (``KERNEL_FLAGS``). ``velocity_in_contact`` (kernel shapes only) pays the velocity term only while the tool
+    touches the table, so that circling in the air earns nothing (docs/ARM_TASK.md, section 6).
 
     Uncertainty, one kind at a time, drawn uniformly at each reset: ``table_height_range``
     (m, within 0.5 and ``MAX_TABLE_HEIGHT[tool]``, where the arm's random starts reach over the table),
@@ -165,7 +173,7 @@ class KukaCircleEnv(ImpedanceEnv):
         circle: which of the six ``CIRCLES`` to draw (0-5).
         target_force: desired normal force, N.
         angular_velocity: of the tool around the circle, rad/s (counter-clockwise > 0).
-        reward: the reward's shape, ``"linear"`` or ``"kernel"`` (above).
+        reward: the reward's shape, ``"linear"``, ``"kernel"`` or ``"tuned"`` (above).
         tool: ``"flange"`` or ``"sphere"`` (above).
         decimation: physics steps per env step.
         episode_duration: s.
@@ -181,6 +189,9 @@ class KukaCircleEnv(ImpedanceEnv):
     joint_names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7")
     damping_ratio = KUKA_DAMPING
     nominal_posture = tuple(HOME.tolist())
+    #: the reward the ids pose: SAC solves KukaCircleHeight with variable gains with it at 300k steps in N of 5
+    #: seeds (docs/ARM_TASK.md, section 11)
+    task_defaults = {"reward": "tuned"}
     #: targets q + a * 0.1 rad: on KukaCircleHeight with variable gains (TD3, 60k steps, 3 seeds) the final
     #: evaluation returns were -48 (-85 to -2) against -750 for the joint-range map; HOME +- 0.5 rad scored
     #: -9 but leaves circle points 1.5-3.1 cm out of reach (docs/TARGET_MAPS.md)
@@ -225,8 +236,8 @@ class KukaCircleEnv(ImpedanceEnv):
         force_weight: float | None = None,
         link_contact_penalty: float | None = None,
         progress_weight: float | None = None,
-        velocity_in_contact: bool = False,
-        force_sharpness_above: float = AUTHORS_FORCE_SHARPNESS_ABOVE,
+        velocity_in_contact: bool | None = None,
+        force_sharpness_above: float | None = None,
         max_joint_velocity: float | None = None,
         divergence_velocity: float = 1000.0,
         actuator: dict[str, Any] | None = None,
@@ -255,21 +266,25 @@ class KukaCircleEnv(ImpedanceEnv):
         given = {"distance": distance_weight, "velocity": velocity_weight, "orientation": orientation_weight,
                  "contact": contact_bonus, "force": force_weight, "link_contact": link_contact_penalty,
                  "progress": progress_weight}
+        flags = KERNEL_FLAGS.get(reward, KERNEL_FLAGS["kernel"])  # the linear shape accepts the kernel's defaults
+        velocity_in_contact = flags["velocity_in_contact"] if velocity_in_contact is None else velocity_in_contact
+        if force_sharpness_above is None:
+            force_sharpness_above = flags["force_sharpness_above"]
         self.force_sharpness_above = nonnegative(force_sharpness_above=force_sharpness_above)["force_sharpness_above"]
         w = nonnegative(**{KWARG_OF_TERM[term]: REWARD_WEIGHTS[reward][term] if value is None else value
                            for term, value in given.items()})
-        if reward == "kernel" and angular_velocity == 0:
-            raise ValueError("reward='kernel' scales the velocity error by the desired speed, so it needs a "
+        if reward in KERNEL_FLAGS and angular_velocity == 0:
+            raise ValueError(f"reward={reward!r} scales the velocity error by the desired speed, so it needs a "
                              "nonzero angular_velocity; use reward='linear' to hold the tool still")
         if w["progress_weight"] > 0 and angular_velocity == 0:
             raise ValueError("progress_weight pays the speed as a fraction of the commanded pace, so it needs a "
                              "nonzero angular_velocity")
-        if self.force_sharpness_above != AUTHORS_FORCE_SHARPNESS_ABOVE and reward != "kernel":
+        if self.force_sharpness_above != AUTHORS_FORCE_SHARPNESS_ABOVE and reward not in KERNEL_FLAGS:
             raise ValueError("force_sharpness_above shapes the kernel reward's force term; reward='linear' "
                              "prices the force error linearly, the same on both sides")
-        if velocity_in_contact and reward != "kernel":
-            raise ValueError("velocity_in_contact needs reward='kernel': the linear shape's velocity term is a "
-                             "penalty, and paying it only in contact would reward leaving the table")
+        if velocity_in_contact and reward not in KERNEL_FLAGS:
+            raise ValueError("velocity_in_contact needs reward='kernel' or 'tuned': the linear shape's velocity term "
+                             "is a penalty, and paying it only in contact would reward leaving the table")
         self.reward = reward
         self.velocity_in_contact = bool(velocity_in_contact)
         self.weights = dict(zip(given, w.values()))
@@ -393,7 +408,7 @@ class KukaCircleEnv(ImpedanceEnv):
         if w["progress"] > 0:
             pace = sum(v * d for v, d in zip(self._tip_velocity, v_des)) / sum(d * d for d in v_des)
             shared["progress"] = w["progress"] * min(max(pace, -1.0), 1.0) * float(in_contact)
-        if self.reward == "kernel":
+        if self.reward in KERNEL_FLAGS:
             sharpness = 2.0 if relative_force_error < 0 else self.force_sharpness_above
             return {"distance": w["distance"] * math.exp(-distance / DISTANCE_SCALE),
                     "velocity": w["velocity"] * math.exp(-2.0 * velocity_error / math.hypot(*v_des))
