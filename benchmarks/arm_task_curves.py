@@ -30,23 +30,29 @@ def main() -> None:
               for sweep_dir in args.sweep_dirs for f in sorted((sweep_dir / "trials").glob("*/result.json"))]
     arms = list(dict.fromkeys(t["arm"] for t in trials))
     colours = dict(zip(arms, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
+    words = [set(arm.split(" ")) for arm in arms]
+    shared = set.intersection(*words)  # the legend names each arm by what sets it apart
+    extra = set.union(*words) - shared
+    legend = {arm: " ".join(w for w in arm.split(" ") if w not in shared)
+              or "without " + " ".join(sorted(extra)) for arm in arms}
     fig, axes = plt.subplots(1, len(PANELS), figsize=(5.0 * len(PANELS), 3.8))
     for trial in trials:
         evaluations = evaluation_metrics(trial["folder"] / trial["run_dir"])
         steps = [step for step, _ in evaluations]
-        algo, _env, *kwargs = trial["arm"].split(" ")
+        first = trial is next(t for t in trials if t["arm"] == trial["arm"])
         for ax, (key, label, scale) in zip(axes, PANELS):
             values = [metrics.get(key, float("nan")) * scale for _, metrics in evaluations]
             ax.plot(steps, values, color=colours[trial["arm"]], alpha=0.8,
-                    label=f"{' '.join([algo, *kwargs])} seed {trial['seed']}")
+                    label=f"{legend[trial['arm']]} ({sum(t['arm'] == trial['arm'] for t in trials)} seeds)"
+                    if first else None)
             ax.set_xlabel("env steps")
             ax.set_ylabel(label)
     axes[0].set_ylim(0, 10)
     axes[2].set_ylim(0, 10)
-    axes[0].legend(fontsize=6)
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=len(arms), fontsize=8)
     names = ", ".join(d.name for d in args.sweep_dirs)
     fig.suptitle(f"{names}: one evaluation episode of the current policy per point")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     fig.savefig(args.out, dpi=90)
     print(f"wrote {args.out}")
 

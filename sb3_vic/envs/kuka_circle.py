@@ -147,7 +147,8 @@ class KukaCircleEnv(ImpedanceEnv):
     and ``link_contact`` as in ``"linear"``. ``"tuned"``, the registered ids' default: the kernel shape
     with the velocity paid only in contact, ``force_sharpness_above`` 2 and the weights distance 3,
     velocity 3, orientation 5, force 4 and progress 2, with which SAC solves ``KukaCircleHeight`` with
-    variable gains at 300k steps (docs/ARM_TASK.md, section 11). In any shape, ``progress_weight`` > 0 adds ``progress``:
+    variable gains at 300k steps in 4 of 4 seeds (docs/ARM_TASK.md, section 11). In any shape,
+    ``progress_weight`` > 0 adds ``progress``:
     ``progress_weight * clip(v . v_des / ||v_des||^2, -1, 1)`` while the tool touches the table, the
     tangential speed as a fraction of the commanded pace, so that the reward's slope towards moving is the
     same at standing still as on pace (the kernel's velocity term has 0.14 of it there, docs/ARM_TASK.md,
@@ -189,7 +190,7 @@ class KukaCircleEnv(ImpedanceEnv):
     joint_names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7")
     damping_ratio = KUKA_DAMPING
     nominal_posture = tuple(HOME.tolist())
-    #: the reward the ids pose: SAC solves KukaCircleHeight with variable gains with it at 300k steps in N of 5
+    #: the reward the ids pose: with it SAC solves KukaCircleHeight with variable gains at 300k steps in 4 of 4
     #: seeds (docs/ARM_TASK.md, section 11)
     task_defaults = {"reward": "tuned"}
     #: targets q + a * 0.1 rad: on KukaCircleHeight with variable gains (TD3, 60k steps, 3 seeds) the final
