@@ -82,39 +82,28 @@ def test_resume_with_another_config_is_refused_and_changes_nothing(tmp_path):
     assert run_sweep(grown, max_workers=1) == {"total": 2, "skipped": 1, "done": 1, "failed": 0, "running": 0}
 
 
-def test_a_kwarg_added_since_at_its_default_resumes_and_another_value_is_refused(tmp_path):
-    """A trial recorded before the package added a kwarg (here ``observe_filter``) ran as its default does."""
+def test_a_resumed_trial_must_match_the_env_it_ran_with(tmp_path):
+    """The env as it ran (recorded defaults, given kwargs on top) must match: a kwarg the package added since
+    (here ``observe_filter``) at its default, or a default changed since that the sweep sets, changes nothing."""
     sweep = sweep_config(tmp_path, [5.0])
     assert run_sweep(sweep, max_workers=1)["done"] == 1
     (trial,) = expand(sweep)
     folder = tmp_path / "sweep" / "trials" / trial.name
     config_file = folder / json.loads((folder / "result.json").read_text())["run_dir"] / "config.yml"
-    saved = yaml.safe_load(config_file.read_text())
-    del saved["env_defaults"]["observe_filter"]  # as recorded before the kwarg existed
-    config_file.write_text(yaml.safe_dump(saved))
-    check_unchanged(folder, trial_config(trial, sweep))
-    saved["env_defaults"]["observe_filter"] = True
-    config_file.write_text(yaml.safe_dump(saved))
+    recorded = yaml.safe_load(config_file.read_text())
+    assert recorded["env_kwargs"]["kp"] == 5.0
+
+    def check(**defaults_then):
+        config_file.write_text(yaml.safe_dump({**recorded, "env_defaults": defaults_then}))
+        check_unchanged(folder, trial_config(trial, sweep))
+
+    defaults = recorded["env_defaults"]
+    check(**{k: v for k, v in defaults.items() if k != "observe_filter"})  # recorded before the kwarg existed
     with pytest.raises(ValueError, match="env.observe_filter: True then, False now"):
-        check_unchanged(folder, trial_config(trial, sweep))
-
-
-def test_a_default_changed_since_resumes_where_the_sweep_sets_that_kwarg(tmp_path):
-    """What must match is the env a trial ran with: its recorded defaults with its given kwargs on top."""
-    sweep = sweep_config(tmp_path, [5.0])
-    assert run_sweep(sweep, max_workers=1)["done"] == 1
-    (trial,) = expand(sweep)
-    folder = tmp_path / "sweep" / "trials" / trial.name
-    config_file = folder / json.loads((folder / "result.json").read_text())["run_dir"] / "config.yml"
-    saved = yaml.safe_load(config_file.read_text())
-    assert saved["env_kwargs"]["kp"] == 5.0
-    saved["env_defaults"]["kp"] = 3.0  # the package's default then; the sweep gave 5 then and now
-    config_file.write_text(yaml.safe_dump(saved))
-    check_unchanged(folder, trial_config(trial, sweep))
-    saved["env_defaults"]["decimation"] = 8  # a default the sweep does not set: the env differed
-    config_file.write_text(yaml.safe_dump(saved))
+        check(**{**defaults, "observe_filter": True})
+    check(**{**defaults, "kp": 3.0})  # the package's default then; the sweep gave 5 then and now
     with pytest.raises(ValueError, match="env.decimation: 8 then, 16 now"):
-        check_unchanged(folder, trial_config(trial, sweep))
+        check(**{**defaults, "decimation": 8})  # a default the sweep does not set: the env differed
 
 
 @pytest.mark.parametrize("name", ["hopper_reduced", "kuka_height_reduced"])
