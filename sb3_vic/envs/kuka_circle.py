@@ -27,7 +27,7 @@ BASE_HEIGHT = 0.5  # m, the arm stands on a pedestal so that 0.8-1.0 m tables ar
 HOME = np.array([0.0, 0.6, 0.0, -1.4, 0.0, 1.1, 0.0])  # rad: the tool points down over the table
 TOOL_OFFSET = 0.045  # m, from the last link's frame to the flange's face (the flat tool's tip), along its z axis
 #: the ``tool="sphere"`` stylus: a sphere of this radius (m) whose centre sits SPHERE_TOOL_LENGTH (m) beyond the
-#: flange's face along the last link's axis, so that it, not the 5 cm flange rim, touches the table up to about 60 deg
+#: flange's face along the last link's axis, so that it, not the 5 cm flange rim, touches the table up to about 70 deg
 #: of tilt; light (SPHERE_TOOL_MASS, kg), and gravity compensation includes it
 SPHERE_TOOL_RADIUS = 0.015
 SPHERE_TOOL_LENGTH = 0.12
