@@ -312,7 +312,7 @@ class KukaCircleEnv(ImpedanceEnv):
         visual = p.createVisualShape(p.GEOM_BOX, halfExtents=TABLE_HALF_EXTENTS, rgbaColor=(0.6, 0.45, 0.3, 1.0),
                                      physicsClientId=cid)
         self._table = p.createMultiBody(0.0, shape, visual, physicsClientId=cid)
-        self.tool_link = 7 if self.tool == "sphere" else joint_ids[-1]  # the stylus hangs on a fixed joint
+        self.tool_link = p.getNumJoints(robot, physicsClientId=cid) - 1  # the flange, or the stylus fixed to it
         self._zeros = [0.0] * 7
         self._force = 0.0
         self._other_contact = False
