@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections import Counter
 from pathlib import Path
 
 from sb3_vic.plots import plt
@@ -33,18 +34,19 @@ def main() -> None:
     words = [set(arm.split(" ")) for arm in arms]
     shared = set.intersection(*words)  # the legend names each arm by what sets it apart
     extra = set.union(*words) - shared
-    legend = {arm: " ".join(w for w in arm.split(" ") if w not in shared)
-              or "without " + " ".join(sorted(extra)) for arm in arms}
+    seeds = Counter(t["arm"] for t in trials)
+    legend = {arm: (" ".join(w for w in arm.split(" ") if w not in shared) or "without " + " ".join(sorted(extra)))
+              + f" ({seeds[arm]} seeds)" for arm in arms}
+    labelled: set[str] = set()
     fig, axes = plt.subplots(1, len(PANELS), figsize=(5.0 * len(PANELS), 3.8))
     for trial in trials:
         evaluations = evaluation_metrics(trial["folder"] / trial["run_dir"])
         steps = [step for step, _ in evaluations]
-        first = trial is next(t for t in trials if t["arm"] == trial["arm"])
+        label_once = None if trial["arm"] in labelled else legend[trial["arm"]]
+        labelled.add(trial["arm"])
         for ax, (key, label, scale) in zip(axes, PANELS):
             values = [metrics.get(key, float("nan")) * scale for _, metrics in evaluations]
-            ax.plot(steps, values, color=colours[trial["arm"]], alpha=0.8,
-                    label=f"{legend[trial['arm']]} ({sum(t['arm'] == trial['arm'] for t in trials)} seeds)"
-                    if first else None)
+            ax.plot(steps, values, color=colours[trial["arm"]], alpha=0.8, label=label_once)
             ax.set_xlabel("env steps")
             ax.set_ylabel(label)
     axes[0].set_ylim(0, 10)
