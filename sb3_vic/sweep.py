@@ -4,6 +4,7 @@ A sweep config is YAML::
 
     out: sweeps/results/hopper_reduced   # the sweep folder (relative to the current directory)
     algo: td3                           # or a list: every arm runs with each
+    backend: sbx                        # optional: sb3 (PyTorch, default) or sbx (JAX), for every trial
     n_timesteps: 60000
     seeds: [0, 1, 2, 3, 4]
     eval_freq: 5000                     # optional: evaluation every N steps (default 10000)
@@ -52,6 +53,7 @@ import yaml
 from rich.live import Live
 from rich.table import Table
 
+from sb3_vic.algos import BACKENDS
 from sb3_vic.config import ConfigError, is_int, load_yaml
 from sb3_vic.registration import constructor_defaults
 from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, env_kwargs_of, read_run_config
@@ -104,6 +106,8 @@ def load_sweep(path: Path) -> dict[str, Any]:
                     _is_per_seed(value) and isinstance(value["per_seed"], list) and value["per_seed"]):
                 raise ConfigError(f"{path}: arm {arm['env']}: env_kwargs {name}: per_seed takes a non-empty list "
                                   f"of values, one per seed (seed s takes value s mod its length), got {value!r}")
+    if sweep.get("backend", "sb3") not in BACKENDS:
+        raise ConfigError(f"{path}: backend must be one of {', '.join(BACKENDS)}, got {sweep['backend']!r}")
     for key, minimum in (("eval_freq", -1), ("eval_episodes", 1)):
         if key in sweep and not (is_int(sweep[key]) and sweep[key] >= minimum):
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {sweep[key]!r}")
@@ -138,7 +142,8 @@ def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
     from sb3_vic.training import run_config
 
     return run_config(trial.algo, trial.env_id, trial.seed, sweep.get("conf_file"),
-                      {**trial.hyperparams, "n_timesteps": sweep["n_timesteps"]}, trial.env_kwargs)
+                      {**trial.hyperparams, "n_timesteps": sweep["n_timesteps"]}, trial.env_kwargs,
+                      sweep.get("backend", "sb3"))
 
 
 def run_trial(trial: Trial, config: dict[str, Any], attempt: int, eval_freq: int, eval_episodes: int,

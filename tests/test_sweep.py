@@ -53,6 +53,18 @@ def test_a_per_seed_kwarg_follows_the_seed_within_one_arm(tmp_path):
         load_sweep(path)
 
 
+def test_the_sweeps_backend_reaches_every_trial():
+    sweep = {"n_timesteps": 100, "seeds": [0, 1], "arms": [{"env": "sb3_vic/Hopper-Torque-v0"}]}
+    assert [trial_config(t, sweep)["backend"] for t in expand(sweep)] == ["sb3", "sb3"]
+    try:
+        import sbx  # noqa: F401
+    except ImportError:
+        with pytest.raises(ValueError, match="--backend sbx needs SBX and JAX"):
+            trial_config(expand(sweep)[0], {**sweep, "backend": "sbx"})
+    else:
+        assert [trial_config(t, {**sweep, "backend": "sbx"})["backend"] for t in expand(sweep)] == ["sbx", "sbx"]
+
+
 def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
     sweep = sweep_config(tmp_path, [3.0, 5.0])
     counts = run_sweep(sweep, max_workers=2)
@@ -148,6 +160,7 @@ def test_load_sweep_names_what_is_missing(tmp_path):
     ("seeds: []", "seeds must be a non-empty list of integers"),
     ("seeds: [0]\neval_episodes: 0", "eval_episodes must be an integer >= 1, got 0"),
     ("seeds: [0]\neval_freq: 1.5", "eval_freq must be an integer >= -1, got 1.5"),
+    ("seeds: [0]\nbackend: jax", "backend must be one of sb3, sbx, got 'jax'"),
 ])
 def test_load_sweep_names_a_malformed_entry(tmp_path, extra, match):
     path = tmp_path / "s.yml"
