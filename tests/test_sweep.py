@@ -33,6 +33,11 @@ def test_grid_expansion():
                                        "td3 Hopper-FixedGain-v0 kp=5.0", "ddpg Hopper-FixedGain-v0 kp=1.0",
                                        "ddpg Hopper-FixedGain-v0 kp=5.0"}
     assert len({t.name for t in trials}) == len(trials)
+    # seed by seed, the order they run in: a sweep stopped early compares its arms on the same seeds
+    assert [(t.seed, t.algo) for t in trials[:6]] == [(0, "td3"), (0, "ddpg"), (1, "td3"), (1, "ddpg"),
+                                                      (2, "td3"), (2, "ddpg")]
+    assert [t.arm for t in trials[6:]] == ["td3 Hopper-FixedGain-v0 kp=1.0", "td3 Hopper-FixedGain-v0 kp=5.0",
+                                           "ddpg Hopper-FixedGain-v0 kp=1.0", "ddpg Hopper-FixedGain-v0 kp=5.0"]
 
 
 def test_a_per_seed_kwarg_follows_the_seed_within_one_arm(tmp_path):
