@@ -20,7 +20,9 @@ A sweep config is YAML::
         hyperparams: {noise_std: 0.2}             # optional, per arm
 
 The grid is algo x arms x env kwargs x seeds; each trial is one :func:`sb3_vic.training.train`
-run. Trials run seed by seed, in parallel as Ray tasks, one CPU (and one torch thread) each by default;
+run. Trials start in the order listed (arm by arm, each arm's seeds in turn: list an arm once per seed,
+as ``sweeps/arm_study_height.yml`` does, to run the arms seed by seed), in parallel as Ray tasks, one
+CPU (and one torch thread) each by default;
 ``--address`` joins an existing cluster (a ``host:port`` where nothing answers is an error
 within 5 s). Each trial trains in a temporary folder of the node that runs it and sends its run
 folder back, which the driver unpacks into ``<out>/trials/<trial>/attempt_<n>/``: results reach
@@ -115,10 +117,9 @@ def load_sweep(path: Path) -> dict[str, Any]:
 
 
 def expand(sweep: dict[str, Any]) -> list[Trial]:
-    """Every trial of the grid: algo x arm x env-kwarg grid x seeds, seed by seed (every arm's first
-    seed, then every arm's second, ...: the order they run in, so that a sweep stopped early compares
-    its arms on the same seeds). An env kwarg given as ``{per_seed: [v0, v1, ...]}`` is no axis: the
-    trial of seed ``s`` takes ``v[s % len(v)]`` (the paper's arm trainings: "each with a different circle")."""
+    """Every trial of the grid: algo x arm x env-kwarg grid x seeds. An env kwarg given as
+    ``{per_seed: [v0, v1, ...]}`` is no axis: the trial of seed ``s`` takes ``v[s % len(v)]``
+    (the paper's arm trainings: "each with a different circle")."""
     algos = sweep.get("algo", "td3")
     trials = []
     for algo in algos if isinstance(algos, list) else [algos]:
@@ -131,8 +132,7 @@ def expand(sweep: dict[str, Any]) -> list[Trial]:
                     chosen = {k: v[int(seed) % len(v)] for k, v in per_seed.items()}
                     trials.append(Trial(algo, arm["env"], {**dict(zip(grid, values)), **chosen}, int(seed),
                                         dict(arm.get("hyperparams") or {}), tuple(per_seed)))
-    seed_order = list(dict.fromkeys(t.seed for t in trials))
-    return sorted(trials, key=lambda t: seed_order.index(t.seed))
+    return trials
 
 
 def _is_per_seed(value: Any) -> bool:

@@ -4,8 +4,8 @@
 # docs/ARM_TASK.md section 11), SAC's packaged entry for every arm (the same hyperparameters: the arm's
 # equal-budget tuning, sweeps/tune_kuka.yml, was TD3's under the old reward), 300k steps (the budget at
 # which the tuned reward solved, section 11). Seeds run over the paper's six circles ("each trained 6
-# times, each with a different circle"): seed s draws circle s mod 6. Trials run seed by seed, so a
-# panel cut short compares its parametrisations on the same seeds.
+# times, each with a different circle"): seed s draws circle s mod 6. Each arm is listed once per seed,
+# so the trials run seed by seed and a panel cut short compares its parametrisations on the same seeds.
 #   python -m sb3_vic.sweep sweeps/arm_study_friction.yml --max-workers 2
 #   python -m sb3_vic.report sweeps/results/arm_study_friction
 # 15 trials, about 64 minutes each two side by side on SB3 (kuka_posture), so about 8 h on 2 workers.
@@ -16,9 +16,18 @@ seeds: [0, 1, 2, 3, 4]
 eval_freq: 10000
 eval_episodes: 5
 arms:
-  - env: sb3_vic/KukaCircleFriction-VariableGain-v0
-    env_kwargs: {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}
-  - env: sb3_vic/KukaCircleFriction-FixedGain-v0
-    env_kwargs: {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}
-  - env: sb3_vic/KukaCircleFriction-Torque-v0
-    env_kwargs: {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}
+  - {env: sb3_vic/KukaCircleFriction-VariableGain-v0, env_kwargs: &circles {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}, seeds: [0]}
+  - {env: sb3_vic/KukaCircleFriction-FixedGain-v0, env_kwargs: *circles, seeds: [0]}
+  - {env: sb3_vic/KukaCircleFriction-Torque-v0, env_kwargs: *circles, seeds: [0]}
+  - {env: sb3_vic/KukaCircleFriction-VariableGain-v0, env_kwargs: *circles, seeds: [1]}
+  - {env: sb3_vic/KukaCircleFriction-FixedGain-v0, env_kwargs: *circles, seeds: [1]}
+  - {env: sb3_vic/KukaCircleFriction-Torque-v0, env_kwargs: *circles, seeds: [1]}
+  - {env: sb3_vic/KukaCircleFriction-VariableGain-v0, env_kwargs: *circles, seeds: [2]}
+  - {env: sb3_vic/KukaCircleFriction-FixedGain-v0, env_kwargs: *circles, seeds: [2]}
+  - {env: sb3_vic/KukaCircleFriction-Torque-v0, env_kwargs: *circles, seeds: [2]}
+  - {env: sb3_vic/KukaCircleFriction-VariableGain-v0, env_kwargs: *circles, seeds: [3]}
+  - {env: sb3_vic/KukaCircleFriction-FixedGain-v0, env_kwargs: *circles, seeds: [3]}
+  - {env: sb3_vic/KukaCircleFriction-Torque-v0, env_kwargs: *circles, seeds: [3]}
+  - {env: sb3_vic/KukaCircleFriction-VariableGain-v0, env_kwargs: *circles, seeds: [4]}
+  - {env: sb3_vic/KukaCircleFriction-FixedGain-v0, env_kwargs: *circles, seeds: [4]}
+  - {env: sb3_vic/KukaCircleFriction-Torque-v0, env_kwargs: *circles, seeds: [4]}

@@ -33,11 +33,15 @@ def test_grid_expansion():
                                        "td3 Hopper-FixedGain-v0 kp=5.0", "ddpg Hopper-FixedGain-v0 kp=1.0",
                                        "ddpg Hopper-FixedGain-v0 kp=5.0"}
     assert len({t.name for t in trials}) == len(trials)
-    # seed by seed, the order they run in: a sweep stopped early compares its arms on the same seeds
-    assert [(t.seed, t.algo) for t in trials[:6]] == [(0, "td3"), (0, "ddpg"), (1, "td3"), (1, "ddpg"),
-                                                      (2, "td3"), (2, "ddpg")]
-    assert [t.arm for t in trials[6:]] == ["td3 Hopper-FixedGain-v0 kp=1.0", "td3 Hopper-FixedGain-v0 kp=5.0",
-                                           "ddpg Hopper-FixedGain-v0 kp=1.0", "ddpg Hopper-FixedGain-v0 kp=5.0"]
+    assert [(t.algo, t.seed) for t in trials[:3]] == [("td3", 0), ("td3", 1), ("td3", 2)]  # the listed order
+
+
+def test_an_arm_listed_once_per_seed_runs_seed_by_seed_as_one_arm():
+    sweep = {"seeds": [0], "arms": [{"env": f"sb3_vic/Hopper-{control}-v0", "seeds": [seed]}
+                                    for seed in (0, 1) for control in ("VariableGain", "FixedGain")]}
+    trials = expand(sweep)
+    assert [(t.seed, t.arm) for t in trials] == [(0, "td3 Hopper-VariableGain-v0"), (0, "td3 Hopper-FixedGain-v0"),
+                                                 (1, "td3 Hopper-VariableGain-v0"), (1, "td3 Hopper-FixedGain-v0")]
 
 
 def test_a_per_seed_kwarg_follows_the_seed_within_one_arm(tmp_path):
