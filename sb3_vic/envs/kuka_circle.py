@@ -192,7 +192,7 @@ class KukaCircleEnv(ImpedanceEnv):
     nominal_posture = tuple(HOME.tolist())
     #: the reward the ids pose: with it SAC solves KukaCircleHeight with variable gains at 300k steps in 4 of 4
     #: seeds (docs/ARM_TASK.md, section 11)
-    task_defaults = {"reward": "tuned"}
+    task_defaults = {"reward": "tuned", "tool": "sphere"}
     #: targets q + a * 0.1 rad: on KukaCircleHeight with variable gains (TD3, 60k steps, 3 seeds) the final
     #: evaluation returns were -48 (-85 to -2) against -750 for the joint-range map; HOME +- 0.5 rad scored
     #: -9 but leaves circle points 1.5-3.1 cm out of reach (docs/TARGET_MAPS.md)
