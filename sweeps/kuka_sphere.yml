@@ -11,10 +11,13 @@
 # Rule, written before the results: the sphere becomes the arm's default tool if both seeds' finals are
 # solved in at least 3 of their 5 episodes (as learnable as the flange, and honest on soft tables);
 # otherwise the flange stays and Fig. 6c reports the soft tables' wrist contact as it is.
+# Result (seeds 0 and 1): finals solved in 5 and 4 of 5 episodes (circle error 0.6 / 0.6 cm, progress 1.18 /
+# 1.36, force error 0.45 / 1.54 N, contact 100 %) -> the rule holds: the arm's ids take tool="sphere".
+# Seed 2 added afterwards, for the three seeds of "after" curves that issue 13 asks for.
 out: sweeps/results/kuka_sphere
 algo: sac
 n_timesteps: 300000
-seeds: [0, 1]
+seeds: [0, 1, 2]
 eval_freq: 10000
 eval_episodes: 5
 arms:

@@ -212,11 +212,14 @@ def test_progress_term_pays_the_pace_on_the_table_with_the_same_slope_from_stand
         KukaCircleEnv(progress_weight=1.0, angular_velocity=0.0)
 
 
-def test_the_ids_pose_the_tuned_kernel_reward_and_it_ranks_scripted_over_hovering_and_random():
-    """``"tuned"`` is the kernel shape paid in contact (docs/ARM_TASK.md, section 11); a constructed env keeps
-    the constructor's linear shape, and one kwarg gives an id the linear shape back."""
+def test_the_ids_pose_the_tuned_reward_and_the_sphere_and_it_ranks_scripted_over_hovering_and_random():
+    """``"tuned"`` is the kernel shape paid in contact (docs/ARM_TASK.md, section 11), the tool the sphere
+    (section 10); a constructed env keeps the constructor's linear shape and flange, and one kwarg gives
+    an id either back."""
     env = gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0").unwrapped
     assert env.reward == "tuned" and env.velocity_in_contact and env.force_sharpness_above == 2.0
+    assert env.tool == "sphere" and KukaCircleEnv().tool == "flange"
+    assert gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0", tool="flange").unwrapped.tool == "flange"
     assert env.weights == {"distance": 3.0, "velocity": 3.0, "orientation": 5.0, "contact": 1.0, "force": 4.0,
                            "link_contact": 5.0, "progress": 2.0}
     assert KukaCircleEnv().reward == "linear"

@@ -1,0 +1,11 @@
+out: sweeps/results/kuka_sbx
+algo: sac
+backend: sbx
+n_timesteps: 300000
+seeds:
+- 0
+- 1
+eval_freq: 10000
+eval_episodes: 5
+arms:
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
