@@ -8,9 +8,11 @@
 # so the trials run seed by seed and a panel cut short compares its parametrisations on the same seeds.
 #   python -m sb3_vic.sweep sweeps/arm_study_stiffness.yml --max-workers 2
 #   python -m sb3_vic.report sweeps/results/arm_study_stiffness
-# 15 trials, about 64 minutes each two side by side on SB3 (kuka_posture), so about 8 h on 2 workers.
+# Trained on SBX (pip install ".[sweep,sbx]"), by sweeps/kuka_sbx.yml's rule (SBX's SAC solved both seeds in
+# 0.50x SB3's time). 15 trials, about 22 minutes each two side by side, so about 3 h on 2 workers.
 out: sweeps/results/arm_study_stiffness
 algo: sac
+backend: sbx
 n_timesteps: 300000
 seeds: [0, 1, 2, 3, 4]
 eval_freq: 10000
