@@ -6,6 +6,8 @@
 # Rule, written before the results (and amended before any run, when the sphere became the default): the
 # arm study (sweeps/arm_study_*.yml) trains on SBX if both seeds' finals are solved in at least 3 of their
 # 5 episodes and the pair's 300k took at most 0.75x SB3's (1990 s); otherwise it stays on SB3.
+# Result: finals solved 5 of 5 each (circle error 0.4 / 0.5 cm, force error 0.44 / 0.88 N), 300k in 1317 /
+# 1316 s (0.50x SB3's), first solved at 120k / 70k steps (534 / 313 s) -> the rule holds: the study trains on SBX.
 out: sweeps/results/kuka_sbx
 algo: sac
 backend: sbx

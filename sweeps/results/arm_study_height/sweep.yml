@@ -1,0 +1,81 @@
+out: sweeps/results/arm_study_height
+algo: sac
+backend: sbx
+n_timesteps: 300000
+seeds:
+- 0
+- 1
+- 2
+- 3
+- 4
+eval_freq: 10000
+eval_episodes: 5
+arms:
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: &id001
+    circle:
+      per_seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+      - 5
+  seeds:
+  - 0
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 0
+- env: sb3_vic/KukaCircleHeight-Torque-v0
+  env_kwargs: *id001
+  seeds:
+  - 0
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 1
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 1
+- env: sb3_vic/KukaCircleHeight-Torque-v0
+  env_kwargs: *id001
+  seeds:
+  - 1
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 2
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 2
+- env: sb3_vic/KukaCircleHeight-Torque-v0
+  env_kwargs: *id001
+  seeds:
+  - 2
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 3
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 3
+- env: sb3_vic/KukaCircleHeight-Torque-v0
+  env_kwargs: *id001
+  seeds:
+  - 3
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 4
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 4
+- env: sb3_vic/KukaCircleHeight-Torque-v0
+  env_kwargs: *id001
+  seeds:
+  - 4
