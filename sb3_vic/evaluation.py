@@ -133,6 +133,37 @@ def evaluate_model(model_path: Path, env_id: str | None, env_kwargs: dict[str, A
     return env_id, episodes
 
 
+def save_episode(path: Path, episode: Episode) -> None:
+    """``episode`` without its model or frames, as compressed arrays: each info key of shape (steps, ...)
+    (``info/<key>``, ``reward_terms/<term>``), and its ``seed``, ``episode_return`` and ``dt`` (s): what
+    the robot's metrics and figures need, a few tens of kB for an episode."""
+    arrays = {"seed": episode.seed, "episode_return": episode.episode_return, "dt": episode.dt}
+    for key, value in episode.infos[0].items():
+        names = [f"{key}/{name}" for name in value] if isinstance(value, dict) else [f"info/{key}"]
+        for name in names:
+            group, _, field_name = name.partition("/")
+            arrays[name] = np.array([info[field_name] if group == "info" else info[group][field_name]
+                                     for info in episode.infos])
+    np.savez_compressed(path, **arrays)
+
+
+def load_episode(path: Path, robot: type[ImpedanceEnv]) -> Episode:
+    """The :class:`Episode` :func:`save_episode` wrote, its infos rebuilt step by step (scalars as Python numbers)."""
+    with np.load(path) as data:
+        arrays = {name: data[name] for name in data.files}
+    steps = len(arrays["info/q"])
+    infos: list[dict[str, Any]] = [{} for _ in range(steps)]
+    for name, values in arrays.items():
+        group, _, key = name.partition("/")
+        for info, value in zip(infos, values) if key else ():
+            value = value.item() if value.ndim == 0 else value
+            if group == "info":
+                info[key] = value
+            else:
+                info.setdefault(group, {})[key] = value
+    return Episode(int(arrays["seed"]), float(arrays["episode_return"]), infos, float(arrays["dt"]), robot)
+
+
 def summary(rows: list[dict[str, float]]) -> dict[str, float]:
     """Mean of each metric over the episodes' metrics (NaNs ignored)."""
     return {key: float(np.nanmean([row[key] for row in rows])) for key in rows[0]}

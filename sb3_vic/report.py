@@ -14,7 +14,13 @@ and writes to ``SWEEP_DIR/report/``:
   robot's ``solved_criteria``; the median across trials of each robot metric of those episodes
   (``result.json``'s ``final_metrics``, recorded by the sweep; "–" where no trial has a value,
   e.g. a landing ratio when no trial landed, never NaN); and for each pair of arms the
-  probability that a trial of one scores higher than a trial of the other, with its 95 % CI.
+  probability that a trial of one scores higher than a trial of the other, with its 95 % CI; and,
+  where trials recorded it, each arm under the robot's robustness conditions (``result.json``'s
+  ``robustness``: the fraction of final episodes solved and the median return);
+- ``best_episodes/``: the robot's episode figures of each arm's best trial (highest final score), from
+  the final episode the sweep saved (``final_episode.npz``), all arms in one figure (the arm's
+  ``table_force.png``: the paper's Fig. 7) and each arm in its own folder (the hopper's
+  ``impedance_profile.png``: Fig. 4, and q_des against q: Fig. 5).
 
 Statistics come from rliable (Agarwal et al., NeurIPS 2021): stratified bootstrap CIs
 (percentile method, ``RESAMPLES`` or ``PAIR_RESAMPLES`` resamples, fixed seed), its IQM, performance profiles and
@@ -179,6 +185,59 @@ def markdown(rows: list[dict], solved: float, improvements: list[dict]) -> str:
     return "\n\n".join(tables)
 
 
+def robustness_markdown(arms: dict[str, list[dict]]) -> str | None:
+    """Each arm under each robustness condition its trials recorded: the mean fraction of final episodes
+    solved and the median return across trials; None if no trial recorded any."""
+    conditions = list(dict.fromkeys(c for trials in arms.values() for t in trials for c in t.get("robustness", {})))
+    if not conditions:
+        return None
+    lines = ["The final models under each of the robot's robustness conditions (the final measurement's seeds): "
+             "fraction of episodes solved, median return across the trials that recorded it:", "",
+             "| arm | trials | " + " | ".join(conditions) + " |", "|---|---|" + "---|" * len(conditions)]
+    for arm, trials in arms.items():
+        recorded = [t["robustness"] for t in trials if "robustness" in t]
+        cells = []
+        for condition in conditions:
+            values = [r[condition] for r in recorded if condition in r]
+            cells.append(f"{np.mean([v['solved'] for v in values]):.0%} · "
+                         f"{np.median([v['return'] for v in values]):.0f}" if values else "–")
+        lines.append(f"| {arm} | {len(recorded)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def best_episode_figures(arms: dict[str, list[dict]], sweep_dir: Path, out: Path) -> list[str]:
+    """The robot's episode figures of each arm's best trial (highest final score among those that saved
+    their final episode): all arms in one under ``out``, each arm alone in ``out/<arm>/``; the files written."""
+    from sb3_vic.evaluation import load_episode
+    from sb3_vic.registration import robot_class
+    from sb3_vic.runs import read_run_config
+    from sb3_vic.sweep import FINAL_EPISODE
+
+    best = {}
+    for arm, label in zip(arms, short_labels(list(arms))):
+        saved = [t for t in arms[arm] if (sweep_dir / "trials" / t["trial"] / t["run_dir"] / FINAL_EPISODE).exists()]
+        if saved:
+            trial = max(saved, key=lambda t: t["final"])
+            run_dir = sweep_dir / "trials" / trial["trial"] / trial["run_dir"]
+            robot = robot_class(read_run_config(run_dir)["env_id"])
+            best[f"{label.replace(chr(10), ' ')} (seed {trial['seed']})"] = load_episode(run_dir / FINAL_EPISODE, robot)
+    if not best:
+        return []
+    groups = {out / "".join(c if c.isalnum() or c in "-." else "_" for c in label.split(" (seed")[0]): {label: episode}
+              for label, episode in best.items()}  # a folder per arm, named by its label
+    if len({e.robot for e in best.values()}) == 1:  # one robot: every arm in one figure too
+        groups = {out: best, **groups}
+    written = []
+    for folder, episodes in groups.items():
+        folder.mkdir(parents=True, exist_ok=True)
+        first = next(iter(episodes.values()))
+        for name, figure in first.robot.episode_figures({k: e.infos for k, e in episodes.items()}, first.dt).items():
+            figure.savefig(folder / name, dpi=100)
+            plt.close(figure)
+            written.append(str((folder / name).relative_to(out.parent)))
+    return written
+
+
 def short_labels(names: list[str]) -> list[str]:
     """Tick labels: ``"td3 Hopper-FixedGain-v0 kp=5.0"`` -> ``"FixedGain\nkp=5.0"`` (the algo kept if they differ)."""
     algos = {name.split(" ")[0] for name in names}
@@ -279,8 +338,10 @@ def report(sweep_dir: Path, solved: float | None = None) -> Path:
     rows = arm_rows(arms, solved)
     improvements = improvement_probabilities(final_scores(arms))
     images = figures(arms, solved, out)
+    best = best_episode_figures(arms, sweep_dir, out / "best_episodes")
+    robustness = robustness_markdown(arms)
     text = "\n\n".join([f"# Sweep report: {sweep_dir}", markdown(rows, solved, improvements),
-                         *(f"![{i}]({i})" for i in images)])
+                         *([robustness] if robustness else []), *(f"![{i}]({i})" for i in images + best)])
     (out / "report.md").write_text(text + "\n")
     (out / "stats.json").write_text(json.dumps({"arms": rows, "improvement_probabilities": improvements},
                                                indent=2) + "\n")

@@ -61,6 +61,7 @@ from sb3_vic.registration import constructor_defaults
 from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, env_kwargs_of, read_run_config
 
 RESULT = "result.json"
+FINAL_EPISODE = "final_episode.npz"  # in a trial's run folder: its first final episode, step by step
 FINAL_SEED = 10_000  # env seeds of a finished trial's final measurement, apart from training's and evaluation's
 
 
@@ -148,11 +149,25 @@ def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
                       sweep.get("backend", "sb3"))
 
 
+def robustness(model: Path, seeds: list[int]) -> dict[str, dict[str, float]]:
+    """The mean metrics of ``model`` on ``seeds`` under each of its robot's ``robustness`` conditions, by label."""
+    from sb3_vic.evaluation import episode_metrics, evaluate_model, run_config_of, summary
+    from sb3_vic.registration import robot_class
+
+    conditions = robot_class(run_config_of(model)["env_id"]).robustness
+    return {label: summary([episode_metrics(e) for e in evaluate_model(model, None, overrides, seeds)[1]])
+            for label, overrides in conditions.items()}
+
+
 def run_trial(trial: Trial, config: dict[str, Any], attempt: int, eval_freq: int, eval_episodes: int,
               threads: int) -> dict[str, Any]:
     """Train one trial, then measure its final model on ``eval_episodes`` deterministic episodes
     (seeds from ``FINAL_SEED``): the record's ``final_metrics`` are their means, ``solved`` being
-    the fraction of episodes that meet the robot's ``solved_criteria``.
+    the fraction of episodes that meet the robot's ``solved_criteria``; its ``robustness``, the same
+    means on the same seeds under each of the robot's ``robustness`` conditions (the arm on 5 table
+    heights, the hopper on 3 grounds). The first final episode is saved as ``FINAL_EPISODE`` in the run
+    folder (:func:`sb3_vic.evaluation.save_episode`), so that the report draws the robot's figures of a
+    trial without its model, which the sweep folder does not keep in git.
 
     It runs wherever Ray puts it, in a temporary folder of that node, and returns its record
     (status ``done`` or ``failed``, the node it ran on) with ``files``, the run folder as a
@@ -161,7 +176,7 @@ def run_trial(trial: Trial, config: dict[str, Any], attempt: int, eval_freq: int
     import ray
     import torch
 
-    from sb3_vic.evaluation import episode_metrics, evaluate_model, summary
+    from sb3_vic.evaluation import episode_metrics, evaluate_model, save_episode, summary
     from sb3_vic.training import TrainOptions, train
 
     torch.set_num_threads(threads)
@@ -176,8 +191,11 @@ def run_trial(trial: Trial, config: dict[str, Any], attempt: int, eval_freq: int
             train(config, run_dir, TrainOptions(eval_freq, eval_episodes, checkpoint_freq=-1, progress_bar=False,
                                                 device="cpu"))
             seeds = list(range(FINAL_SEED, FINAL_SEED + eval_episodes))
-            _, episodes = evaluate_model(run_dir / "final_model.zip", None, {}, seeds)
-            record.update(status="done", final_metrics=summary([episode_metrics(episode) for episode in episodes]))
+            model = run_dir / "final_model.zip"
+            _, episodes = evaluate_model(model, None, {}, seeds)
+            save_episode(run_dir / FINAL_EPISODE, episodes[0])
+            record.update(status="done", final_metrics=summary([episode_metrics(episode) for episode in episodes]),
+                          robustness=robustness(model, seeds))
         except Exception as error:  # a crashing trial is recorded, never fatal to the sweep
             (run_dir / "error.txt").write_text(traceback.format_exc())
             record.update(status="failed", error=f"{type(error).__name__}: {error}")

@@ -11,6 +11,7 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from sb3_vic.envs.hopper import MIN_FLIGHT_TIME
 from sb3_vic.evaluate import main as evaluate
+from sb3_vic.evaluation import episode_metrics, evaluate_model, load_episode, save_episode
 from sb3_vic.train import main as train
 
 TINY = ["-n", "300", "--eval-freq", "150", "--eval-episodes", "1", "--no-progress",
@@ -164,3 +165,15 @@ def test_robustness_runs_the_arm_across_table_heights_with_solved_and_a_figure_e
     for label, condition in report["conditions"].items():
         assert {"solved", "circle_error", "in_contact"} <= set(condition["mean"])
         assert is_png(tmp_path / "robustness" / label.replace(" ", "_") / "table_force.png")
+
+
+def test_a_saved_episode_gives_back_the_same_metrics_and_figures(runs, tmp_path):
+    """What a sweep keeps of a trial's final episode (its model is not kept in git) is enough for the report."""
+    for run in ("arm", "hopper"):
+        _, (episode,) = evaluate_model(runs[run] / "final_model.zip", None, {}, [3])
+        save_episode(tmp_path / f"{run}.npz", episode)
+        loaded = load_episode(tmp_path / f"{run}.npz", episode.robot)
+        assert (loaded.seed, loaded.dt, len(loaded.infos)) == (3, episode.dt, len(episode.infos))
+        np.testing.assert_equal(episode_metrics(loaded), episode_metrics(episode))  # NaN where unmeasured
+        assert loaded.robot.episode_figures({"saved": loaded.infos}, loaded.dt).keys() == \
+            episode.robot.episode_figures({"run": episode.infos}, episode.dt).keys()

@@ -1,14 +1,17 @@
 """Sweeps on local Ray (tiny), resume, crash handling, and the report's statistics on fixture data."""
 
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
 
+from sb3_vic.envs import HopperEnv
+from sb3_vic.evaluation import episode_metrics, load_episode
 from sb3_vic.report import bootstrap_ci, curve_band, iqm, report
-from sb3_vic.sweep import check_unchanged, expand, load_sweep, run_sweep, trial_config
+from sb3_vic.sweep import FINAL_EPISODE, check_unchanged, expand, load_sweep, run_sweep, trial_config
 
 pytest.importorskip("ray")
 
@@ -84,6 +87,16 @@ def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
     for r in results:
         record = json.loads(r.read_text())
         assert record["status"] == "done" and (r.parent / record["run_dir"] / "final_model.zip").exists()
+        # the final measurement's first episode, step by step, gives back its metrics without the model
+        episode = load_episode(r.parent / record["run_dir"] / FINAL_EPISODE, HopperEnv)
+        assert episode_metrics(episode)["return"] == pytest.approx(record["final_metrics"]["return"])
+        assert list(record["robustness"]) == list(HopperEnv.robustness)  # the grounds at -5, 0 and +5 cm
+        assert all(0.0 <= m["solved"] <= 1.0 for m in record["robustness"].values())
+    out = report(tmp_path / "sweep")  # the robot's figures of each arm's best trial, and the robustness table
+    assert {p.name for p in (out / "best_episodes").rglob("*.png")} == {"impedance_profile.png", "comparison.png"}
+    assert len(list((out / "best_episodes").glob("*/impedance_profile.png"))) == 2  # one folder per arm
+    assert "| ground -5 cm | ground +0 cm | ground +5 cm |" in (out / "report.md").read_text()
+    shutil.rmtree(out)
     counts = run_sweep(sweep, max_workers=2)  # resume: nothing left to do
     assert counts["skipped"] == 2 and counts["done"] == 0
     assert [r.read_text() for r in results] == before  # never overwritten
