@@ -28,7 +28,8 @@ within 5 s). Each trial trains in a temporary folder of the node that runs it an
 folder back, which the driver unpacks into ``<out>/trials/<trial>/attempt_<n>/``: results reach
 the out folder from every node without a shared filesystem. A trial that raises, or whose worker
 or node dies, is recorded with its error and retried once; the others go on. A finished trial has
-a ``result.json`` (with the node it ran on and its final metrics): running the sweep again skips
+a ``result.json`` (with the node it ran on, its final metrics and its robustness) and a
+``final_episode.npz`` (:func:`run_trial`): running the sweep again skips
 it (resume) and never overwrites it, and refuses to go on if it finished with another config than
 the one now asked for (a kwarg the package added since counts as unchanged at its constructor
 default). Ctrl-C cancels the running trials and keeps every finished one.
