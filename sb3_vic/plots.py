@@ -52,11 +52,17 @@ def impedance_profile(infos: list[dict[str, Any]], dt: float, joint_names: list[
 
 
 def table_force(runs: dict[str, list[dict[str, Any]]], dt: float, target_force: float) -> Figure:
-    """The arm's measured normal force over time, one line per run label, against the target."""
+    """The arm's measured normal force over time, one line per run label, against the target; the axis
+    ends at 6x the target (the label gives a run's peak where it goes beyond), so that impacts of
+    hundreds of N do not flatten the pressing of the others."""
     fig, ax = plt.subplots(figsize=(8.0, 3.5))
+    top = 6.0 * target_force
     for label, infos in runs.items():
-        ax.plot(np.arange(len(infos)) * dt, series(infos, "ee_force"), label=label, lw=1.2)
+        force = series(infos, "ee_force")
+        clipped = f" (peak {force.max():.0f} N)" if force.max() > top else ""
+        ax.plot(np.arange(len(infos)) * dt, force, label=label + clipped, lw=1.2)
     ax.axhline(target_force, color="k", ls="--", lw=1, label="target")
+    ax.set_ylim(-0.05 * top, top)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("normal force (N)")
     ax.legend(loc="upper right", fontsize=8)
