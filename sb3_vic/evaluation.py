@@ -151,11 +151,13 @@ def load_episode(path: Path, robot: type[ImpedanceEnv]) -> Episode:
     """The :class:`Episode` :func:`save_episode` wrote, its infos rebuilt step by step (scalars as Python numbers)."""
     with np.load(path) as data:
         arrays = {name: data[name] for name in data.files}
-    steps = len(arrays["info/q"])
+    steps = len(next(values for name, values in arrays.items() if name.startswith("info/")))
     infos: list[dict[str, Any]] = [{} for _ in range(steps)]
     for name, values in arrays.items():
         group, _, key = name.partition("/")
-        for info, value in zip(infos, values) if key else ():
+        if not key:  # seed, episode_return, dt
+            continue
+        for info, value in zip(infos, values):
             value = value.item() if value.ndim == 0 else value
             if group == "info":
                 info[key] = value

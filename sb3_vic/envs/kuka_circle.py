@@ -190,8 +190,8 @@ class KukaCircleEnv(ImpedanceEnv):
     joint_names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7")
     damping_ratio = KUKA_DAMPING
     nominal_posture = tuple(HOME.tolist())
-    #: the reward the ids pose: with it SAC solves KukaCircleHeight with variable gains at 300k steps in 4 of 4
-    #: seeds (docs/ARM_TASK.md, section 11)
+    #: the reward and tool the ids pose: with them SAC solves KukaCircleHeight with variable gains at 300k steps
+    #: (docs/ARM_TASK.md, sections 10-12)
     task_defaults = {"reward": "tuned", "tool": "sphere"}
     #: targets q + a * 0.1 rad: on KukaCircleHeight with variable gains (TD3, 60k steps, 3 seeds) the final
     #: evaluation returns were -48 (-85 to -2) against -750 for the joint-range map; HOME +- 0.5 rad scored
