@@ -23,9 +23,17 @@ from rich.console import Console
 from rich.table import Table
 
 from sb3_vic.config import ConfigError, parse_key_values
-from sb3_vic.evaluation import episode_metrics, evaluate_model, evaluation_env_id, run_config_of, summary
+from sb3_vic.evaluation import (
+    episode_metrics,
+    episodes_by_condition,
+    evaluate_model,
+    evaluation_env_id,
+    run_config_of,
+    summary,
+)
 from sb3_vic.plots import plt
 from sb3_vic.registration import robot_class
+from sb3_vic.runs import folder_name
 
 
 def write_gif(frames: list[np.ndarray], path: Path, dt: float) -> None:
@@ -47,8 +55,7 @@ def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> Non
         env_id = evaluation_env_id(args.model, args.env, run_config_of(args.model))
         robot = robot_class(env_id)
         conditions = {"ideal": {}, **robot.reality_gaps} if kind == "reality_gap" else dict(robot.robustness)
-        results = {label: evaluate_model(args.model, env_id, {**env_kwargs, **overrides}, seeds)[1]
-                   for label, overrides in conditions.items()}
+        results = episodes_by_condition(args.model, env_id, env_kwargs, conditions, seeds)
     except (ConfigError, ValueError) as error:
         sys.exit(f"sb3_vic.evaluate: error: {error}")
     out = args.out or args.model.parent / "evaluation"
@@ -71,7 +78,7 @@ def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> Non
                                                  indent=2, default=str) + "\n")
     written = [f"{kind}.json"]
     for label, episodes in results.items():
-        folder = out / kind / "".join(c if c.isalnum() or c in "-." else "_" for c in label)
+        folder = out / kind / folder_name(label)
         folder.mkdir(parents=True, exist_ok=True)
         for name, figure in episodes[0].robot.episode_figures({label: episodes[0].infos}, episodes[0].dt).items():
             figure.savefig(folder / name, dpi=100)

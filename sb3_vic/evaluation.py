@@ -133,6 +133,13 @@ def evaluate_model(model_path: Path, env_id: str | None, env_kwargs: dict[str, A
     return env_id, episodes
 
 
+def episodes_by_condition(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any],
+                          conditions: dict[str, dict[str, Any]], seeds: list[int]) -> dict[str, list[Episode]]:
+    """The model's episodes on ``seeds`` under each condition (env kwargs over ``env_kwargs``), by label."""
+    return {label: evaluate_model(model_path, env_id, {**env_kwargs, **overrides}, seeds)[1]
+            for label, overrides in conditions.items()}
+
+
 def save_episode(path: Path, episode: Episode) -> None:
     """``episode`` without its model or frames, as compressed arrays: each info key of shape (steps, ...)
     (``info/<key>``, ``reward_terms/<term>``), and its ``seed``, ``episode_return`` and ``dt`` (s): what

@@ -210,23 +210,23 @@ def best_episode_figures(arms: dict[str, list[dict]], sweep_dir: Path, out: Path
     their final episode): all arms in one under ``out``, each arm alone in ``out/<arm>/``; the files written."""
     from sb3_vic.evaluation import load_episode
     from sb3_vic.registration import robot_class
-    from sb3_vic.runs import read_run_config
+    from sb3_vic.runs import folder_name, read_run_config
     from sb3_vic.sweep import FINAL_EPISODE
 
-    best = {}
+    best = {}  # the arm's label -> the legend (label and seed), the episode
     for arm, label in zip(arms, short_labels(list(arms))):
         saved = [t for t in arms[arm] if (sweep_dir / "trials" / t["trial"] / t["run_dir"] / FINAL_EPISODE).exists()]
         if saved:
             trial = max(saved, key=lambda t: t["final"])
             run_dir = sweep_dir / "trials" / trial["trial"] / trial["run_dir"]
             robot = robot_class(read_run_config(run_dir)["env_id"])
-            best[f"{label.replace(chr(10), ' ')} (seed {trial['seed']})"] = load_episode(run_dir / FINAL_EPISODE, robot)
+            label = label.replace("\n", " ")
+            best[label] = f"{label} (seed {trial['seed']})", load_episode(run_dir / FINAL_EPISODE, robot)
     if not best:
         return []
-    groups = {out / "".join(c if c.isalnum() or c in "-." else "_" for c in label.split(" (seed")[0]): {label: episode}
-              for label, episode in best.items()}  # a folder per arm, named by its label
-    if len({e.robot for e in best.values()}) == 1:  # one robot: every arm in one figure too
-        groups = {out: best, **groups}
+    groups = {out / folder_name(label): dict([legend_episode]) for label, legend_episode in best.items()}
+    if len({episode.robot for _, episode in best.values()}) == 1:  # one robot: every arm in one figure too
+        groups = {out: dict(best.values()), **groups}
     written = []
     for folder, episodes in groups.items():
         folder.mkdir(parents=True, exist_ok=True)

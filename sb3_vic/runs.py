@@ -83,6 +83,11 @@ def env_kwargs_of(config: dict[str, Any]) -> dict[str, Any]:
     return {**config.get("env_defaults", {}), **config.get("env_kwargs", {})}
 
 
+def folder_name(label: str) -> str:
+    """``label`` as a folder name: letters, digits, ``-`` and ``.`` kept, anything else ``_``."""
+    return "".join(c if c.isalnum() or c in "-." else "_" for c in label)
+
+
 def run_folder_of(model_path: Path) -> Path | None:
     """The run folder that saved ``model_path``: the closest of its parents (up to three) with a ``config.yml``."""
     return next((folder for folder in list(model_path.parents)[:3] if (folder / CONFIG).is_file()), None)

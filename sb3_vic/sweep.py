@@ -152,12 +152,12 @@ def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
 
 def robustness(model: Path, seeds: list[int]) -> dict[str, dict[str, float]]:
     """The mean metrics of ``model`` on ``seeds`` under each of its robot's ``robustness`` conditions, by label."""
-    from sb3_vic.evaluation import episode_metrics, evaluate_model, run_config_of, summary
+    from sb3_vic.evaluation import episode_metrics, episodes_by_condition, run_config_of, summary
     from sb3_vic.registration import robot_class
 
     conditions = robot_class(run_config_of(model)["env_id"]).robustness
-    return {label: summary([episode_metrics(e) for e in evaluate_model(model, None, overrides, seeds)[1]])
-            for label, overrides in conditions.items()}
+    return {label: summary([episode_metrics(e) for e in episodes])
+            for label, episodes in episodes_by_condition(model, None, {}, conditions, seeds).items()}
 
 
 def run_trial(trial: Trial, config: dict[str, Any], attempt: int, eval_freq: int, eval_episodes: int,
