@@ -7,6 +7,9 @@
 # Rule, written before any run: the hopper study's remaining trials move to SBX (in a new out folder, the
 # SB3 trials kept and reported as they are) if all three seeds' finals are solved, their median final return
 # is at least 0.9x SB3's (206) and each trial took at most 0.75x SB3's time (1290 s); otherwise it stays on SB3.
+# Result: finals 215.4, 201.7 and 198.6 (median 201.7, 0.88x SB3's 229.4), all solved and on all 3 grounds,
+# 855, 869 and 597 s (at most 0.51x SB3's) -> the median return misses 206 by 2 %, so by the rule the hopper
+# study stays on SB3 (three seeds cannot tell 201.7 from 229.4 apart; the rule asked for it before the runs).
 out: sweeps/results/hopper_sbx
 algo: td3
 backend: sbx
