@@ -81,13 +81,22 @@ class Trial:
     def arm(self) -> str:
         """The arm's label: algo, env and kwargs, e.g. ``td3 Hopper-FixedGain-v0 kp=5.0``
         (``circle=per_seed`` for a kwarg that follows the seed)."""
-        kwargs = " ".join(f"{k}={'per_seed' if k in self.per_seed else v}" for k, v in sorted(self.env_kwargs.items()))
+        kwargs = " ".join(f"{k}={'per_seed' if k in self.per_seed else _label_value(v)}"
+                          for k, v in sorted(self.env_kwargs.items()))
         return " ".join(filter(None, [self.algo, self.env_id.split("/")[-1], kwargs]))
 
     @property
     def name(self) -> str:
         """A folder name unique in the sweep."""
         return f"{self.arm.replace(' ', '__')}__seed={self.seed}".replace("/", "-")
+
+
+def _label_value(value: Any) -> str:
+    """An env kwarg's value in an arm's label: a sequence without spaces (``kp=[30,30,15]``), so that
+    it stays one word of the label and of the trial's folder name."""
+    if isinstance(value, (list, tuple)):
+        return "[" + ",".join(_label_value(v) for v in value) + "]"
+    return str(value)
 
 
 def load_sweep(path: Path) -> dict[str, Any]:

@@ -47,6 +47,15 @@ def test_an_arm_listed_once_per_seed_runs_seed_by_seed_as_one_arm():
                                                  (1, "td3 Hopper-VariableGain-v0"), (1, "td3 Hopper-FixedGain-v0")]
 
 
+def test_a_sequence_kwarg_is_one_word_of_the_arm_and_its_folder():
+    """A per-joint gain vector, e.g. the arm's fixed Kp, names its arm without spaces."""
+    (trial,) = expand({"seeds": [0], "arms": [{"env": "sb3_vic/KukaCircleHeight-FixedGain-v0",
+                                               "env_kwargs": {"kp": [[30.0, 30.0, 15.0, 15.0, 5.0, 3.0, 1.0]]}}]})
+    assert trial.env_kwargs["kp"] == [30.0, 30.0, 15.0, 15.0, 5.0, 3.0, 1.0]
+    assert trial.arm == "td3 KukaCircleHeight-FixedGain-v0 kp=[30.0,30.0,15.0,15.0,5.0,3.0,1.0]"
+    assert trial.name == "td3__KukaCircleHeight-FixedGain-v0__kp=[30.0,30.0,15.0,15.0,5.0,3.0,1.0]__seed=0"
+
+
 def test_a_per_seed_kwarg_follows_the_seed_within_one_arm(tmp_path):
     """The paper's arm trainings: each seed draws another circle, and the six make one arm."""
     sweep = {"seeds": [0, 1, 2, 3, 4, 5, 6], "arms": [
