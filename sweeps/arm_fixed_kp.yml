@@ -10,6 +10,7 @@
 # of the two gains (higher median final return) on seeds 0-4 into its own folder, and docs/REPRODUCTION.md
 # compares variable gain with both fixed-gain arms; otherwise KUKA_KP stays the fixed-gain arm and the
 # doc says that softer fixed gains did not solve either.
+# 0.1x, seeds 0 and 1: returns 1348 / 1352, 1.0 / 0.7 cm, 2.4 / 2.9 N off, 0 of 5 each (1853-1865 s as a pair). 0.3x: to run.
 out: sweeps/results/arm_fixed_kp
 algo: sac
 backend: sbx
