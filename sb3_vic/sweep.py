@@ -92,7 +92,7 @@ class Trial:
 
 
 def _label_value(value: Any) -> str:
-    """An env kwarg's value in an arm's label: a sequence without spaces (``kp=[30,30,15]``), so that
+    """An env kwarg's value in an arm's label: a sequence without spaces (``kp=[30.0,30.0,15.0]``), so that
     it stays one word of the label and of the trial's folder name."""
     if isinstance(value, (list, tuple)):
         return "[" + ",".join(_label_value(v) for v in value) + "]"
