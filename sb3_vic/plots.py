@@ -59,7 +59,8 @@ def table_force(runs: dict[str, list[dict[str, Any]]], dt: float, target_force: 
     top = 6.0 * target_force
     for label, infos in runs.items():
         force = series(infos, "ee_force")
-        clipped = f" (peak {force.max():.0f} N)" if force.max() > top else ""
+        peak = force.max()
+        clipped = f" (peak {peak:.0f} N)" if peak > top else ""
         ax.plot(np.arange(len(infos)) * dt, force, label=label + clipped, lw=1.2)
     ax.axhline(target_force, color="k", ls="--", lw=1, label="target")
     ax.set_ylim(-0.05 * top, top)
