@@ -38,6 +38,7 @@ import warnings
 from collections import defaultdict
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
@@ -65,6 +66,19 @@ def _rliable():
     return library, metrics, plot_utils
 
 
+def _interval_estimates(columns: dict[str, Any], func: Callable, reps: int, seed: int) -> tuple[dict, dict]:
+    """rliable's ``get_interval_estimates``, the same on every call for the same ``seed``: rliable 1.2's
+    bootstraps draw their resamples from NumPy's global RNG (``np.random.choice``), not from the
+    ``random_state`` they are given, so the global RNG is seeded for the call and restored after it."""
+    library = _rliable()[0]
+    state = np.random.get_state()
+    np.random.seed(seed)
+    try:
+        return library.get_interval_estimates(columns, func, reps=reps, random_state=np.random.RandomState(seed))
+    finally:
+        np.random.set_state(state)
+
+
 def iqm(values: np.ndarray) -> float:
     """Interquartile mean: the mean of the middle 50 % (rliable's ``aggregate_iqm``)."""
     return float(_rliable()[1].aggregate_iqm(np.asarray(values, dtype=float)))
@@ -73,11 +87,8 @@ def iqm(values: np.ndarray) -> float:
 def interval_estimates(scores: dict[str, np.ndarray], statistic: Callable[[np.ndarray], float],
                        seed: int = 0) -> tuple[dict[str, float], dict[str, tuple[float, float]]]:
     """``statistic`` of each arm's ``scores`` (shape ``(trials,)``) and its 95 % stratified-bootstrap CI."""
-    library = _rliable()[0]
     columns = {arm: np.asarray(v, dtype=float)[:, None] for arm, v in scores.items()}
-    points, cis = library.get_interval_estimates(columns,
-                                                 lambda x: np.array([statistic(x)]), reps=RESAMPLES,
-                                                 random_state=np.random.RandomState(seed))
+    points, cis = _interval_estimates(columns, lambda x: np.array([statistic(x)]), RESAMPLES, seed)
     return ({arm: float(points[arm][0]) for arm in scores},
             {arm: (float(cis[arm][0, 0]), float(cis[arm][1, 0])) for arm in scores})
 
@@ -90,23 +101,20 @@ def bootstrap_ci(values: np.ndarray, statistic: Callable[[np.ndarray], float], s
 def curve_band(curves: np.ndarray, seed: int = 0) -> np.ndarray:
     """95 % stratified-bootstrap CI of the mean curve, shape ``(2, steps)``, of ``curves`` ``(trials, steps)``:
     each resample of the trials gives a whole mean curve."""
-    library = _rliable()[0]
-    _, cis = library.get_interval_estimates({"_": np.asarray(curves, dtype=float)[:, None, :]},
-                                            lambda x: x.mean(axis=(0, 1)), reps=RESAMPLES,
-                                            random_state=np.random.RandomState(seed))
+    _, cis = _interval_estimates({"_": np.asarray(curves, dtype=float)[:, None, :]},
+                                 lambda x: x.mean(axis=(0, 1)), RESAMPLES, seed)
     return cis["_"]
 
 
 def improvement_probabilities(finals: dict[str, np.ndarray], seed: int = 0) -> list[dict]:
     """For each pair of arms ``(x, y)``: P(a trial of x scores higher than one of y), ties counted half,
     with its 95 % CI (rliable's ``probability_of_improvement``)."""
-    library, metrics, _ = _rliable()
+    metrics = _rliable()[1]
     pairs = {f"{x}\n{y}": [np.asarray(finals[x], dtype=float)[:, None], np.asarray(finals[y], dtype=float)[:, None]]
              for x, y in itertools.combinations(finals, 2)}
     if not pairs:
         return []
-    points, cis = library.get_interval_estimates(pairs, metrics.probability_of_improvement, reps=PAIR_RESAMPLES,
-                                                 random_state=np.random.RandomState(seed))
+    points, cis = _interval_estimates(pairs, metrics.probability_of_improvement, PAIR_RESAMPLES, seed)
     return [{"x": key.split("\n")[0], "y": key.split("\n")[1], "probability": float(np.ravel(points[key])[0]),
              "ci": tuple(float(c) for c in np.ravel(cis[key]))} for key in pairs]
 
@@ -224,7 +232,7 @@ def best_episode_figures(arms: dict[str, list[dict]], sweep_dir: Path, out: Path
             best[label] = f"{label} (seed {trial['seed']})", load_episode(run_dir / FINAL_EPISODE, robot)
     if not best:
         return []
-    groups = {out / folder_name(label): dict([legend_episode]) for label, legend_episode in best.items()}
+    groups = {out / folder_name(label): {legend: episode} for label, (legend, episode) in best.items()}
     if len({episode.robot for _, episode in best.values()}) == 1:  # one robot: every arm in one figure too
         groups = {out: dict(best.values()), **groups}
     written = []

@@ -270,3 +270,18 @@ def test_statistics_helpers():
     assert low < 9.5 < high and high - low < 8
     band = curve_band(np.array([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]]))
     assert band.shape == (2, 3) and band[0, 0] == band[1, 0] == 0.0 and band[0, 1] < 3.0 < band[1, 1]
+
+
+def test_bootstrap_intervals_repeat_for_the_same_seed_whatever_numpys_global_rng_did():
+    """rliable draws resamples from np.random; a report regenerated from the same trials gives the same CIs,
+    and the caller's global RNG is left where it was."""
+    scores = np.array([1385.0, 1512.0, 1358.0, 1218.0, 1507.0])
+    first = bootstrap_ci(scores, iqm)
+    np.random.seed(123)
+    expected_next = np.random.rand()
+    np.random.seed(123)
+    assert bootstrap_ci(scores, iqm) == first
+    assert np.random.rand() == expected_next
+    curves = np.array([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]])
+    np.random.rand(7)
+    assert np.array_equal(curve_band(curves), curve_band(curves))
