@@ -10,7 +10,10 @@
 # of the two gains (higher median final return) on seeds 0-4 into its own folder, and docs/REPRODUCTION.md
 # compares variable gain with both fixed-gain arms; otherwise KUKA_KP stays the fixed-gain arm and the
 # doc says that softer fixed gains did not solve either.
-# 0.1x, seeds 0 and 1: returns 1348 / 1352, 1.0 / 0.7 cm, 2.4 / 2.9 N off, 0 of 5 each (1853-1865 s as a pair). 0.3x: to run.
+# 0.1x, seeds 0 and 1: returns 1348 / 1352, 1.0 / 0.7 cm, 2.4 / 2.9 N off, 0 of 5 each (1853-1865 s as a pair).
+# 0.3x, seeds 0 and 1: returns 1781 / 1751, 0.5 / 0.6 cm, 0.82 / 0.71 N off, solved 5 of 5 each and at all five
+# table heights (2283-2324 s as a pair). The rule holds, and 0.3x is the better gain (median 1766 against 1350):
+# the height panel's fixed-gain arm runs again at 0.3x KUKA_KP on seeds 0-4 (sweeps/arm_study_height.yml).
 out: sweeps/results/arm_fixed_kp
 algo: sac
 backend: sbx
