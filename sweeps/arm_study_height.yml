@@ -10,6 +10,12 @@
 #   python -m sb3_vic.report sweeps/results/arm_study_height
 # Trained on SBX (pip install ".[sweep,sbx]"), by sweeps/kuka_sbx.yml's rule (SBX's SAC solved both seeds in
 # 0.50x SB3's time). 15 trials, about 22 minutes each two side by side, so about 3 h on 2 workers.
+# A fourth arm, added after the 15 ran, by sweeps/arm_fixed_kp.yml's rule: fixed gain at 0.3x KUKA_KP
+# (90, 90, 45, 45, 15, 9, 3 Nm/rad), the better of the two softer gains that sweep tried, since the paper
+# compares against the best fixed gain. The rule said "its own folder"; it is an arm of this panel instead,
+# so that one report compares variable gain with both fixed gains on the same seeds. Its seeds 0 and 1 are
+# arm_fixed_kp's trials, copied (the same config, which the sweep checks when it resumes), so they chose the
+# gain too; seeds 2-4 are new. About 38 minutes a trial, two side by side.
 out: sweeps/results/arm_study_height
 algo: sac
 backend: sbx
@@ -33,3 +39,8 @@ arms:
   - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [4]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *circles, seeds: [4]}
   - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [4]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [0]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [1]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [2]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [3]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [4]}
