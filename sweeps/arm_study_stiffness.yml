@@ -9,7 +9,10 @@
 #   python -m sb3_vic.sweep sweeps/arm_study_stiffness.yml --max-workers 2
 #   python -m sb3_vic.report sweeps/results/arm_study_stiffness
 # Trained on SBX (pip install ".[sweep,sbx]"), by sweeps/kuka_sbx.yml's rule (SBX's SAC solved both seeds in
-# 0.50x SB3's time). 15 trials, about 22 minutes each two side by side, so about 3 h on 2 workers.
+# 0.50x SB3's time). 15 trials, about 22-38 minutes each two side by side, so 3-5 h on 2 workers.
+# The fixed-gain arm runs at 0.3x KUKA_KP (90, 90, 45, 45, 15, 9, 3 Nm/rad), set before any trial ran: on the
+# height panel it solved where KUKA_KP and 0.1x did not (sweeps/arm_fixed_kp.yml), and the paper compares
+# against the best fixed gain.
 out: sweeps/results/arm_study_stiffness
 algo: sac
 backend: sbx
@@ -19,17 +22,17 @@ eval_freq: 10000
 eval_episodes: 5
 arms:
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: &circles {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}, seeds: [0]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *circles, seeds: [0]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [0]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [0]}
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: *circles, seeds: [1]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *circles, seeds: [1]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [1]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [1]}
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: *circles, seeds: [2]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *circles, seeds: [2]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [2]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [2]}
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: *circles, seeds: [3]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *circles, seeds: [3]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [3]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [3]}
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: *circles, seeds: [4]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *circles, seeds: [4]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [4]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [4]}
