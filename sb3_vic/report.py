@@ -67,16 +67,23 @@ def _rliable():
 
 
 def _interval_estimates(columns: dict[str, Any], func: Callable, reps: int, seed: int) -> tuple[dict, dict]:
-    """rliable's ``get_interval_estimates``, the same on every call for the same ``seed``: rliable 1.2's
-    bootstraps draw their resamples from NumPy's global RNG (``np.random.choice``), not from the
-    ``random_state`` they are given, so the global RNG is seeded for the call and restored after it."""
+    """rliable's ``get_interval_estimates``, the same on every call for the same ``seed``, and for each key
+    whatever other keys are given: rliable 1.2's bootstraps draw their resamples from NumPy's global RNG
+    (``np.random.choice``), not from the ``random_state`` they are given, one key after another, so the
+    global RNG is seeded for each key and restored after the call. (Otherwise adding an arm to a sweep
+    would move the other arms' CIs.)"""
     library = _rliable()[0]
     state = np.random.get_state()
-    np.random.seed(seed)
+    points, cis = {}, {}
     try:
-        return library.get_interval_estimates(columns, func, reps=reps, random_state=np.random.RandomState(seed))
+        for key, column in columns.items():
+            np.random.seed(seed)
+            point, ci = library.get_interval_estimates({key: column}, func, reps=reps,
+                                                       random_state=np.random.RandomState(seed))
+            points[key], cis[key] = point[key], ci[key]
     finally:
         np.random.set_state(state)
+    return points, cis
 
 
 def iqm(values: np.ndarray) -> float:

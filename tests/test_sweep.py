@@ -10,7 +10,7 @@ import yaml
 
 from sb3_vic.envs import HopperEnv
 from sb3_vic.evaluation import episode_metrics, load_episode
-from sb3_vic.report import bootstrap_ci, curve_band, iqm, report
+from sb3_vic.report import bootstrap_ci, curve_band, interval_estimates, iqm, report
 from sb3_vic.sweep import FINAL_EPISODE, check_unchanged, expand, load_sweep, run_sweep, trial_config
 
 pytest.importorskip("ray")
@@ -285,3 +285,11 @@ def test_bootstrap_intervals_repeat_for_the_same_seed_whatever_numpys_global_rng
     curves = np.array([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]])
     np.random.rand(7)
     assert np.array_equal(curve_band(curves), curve_band(curves))
+
+
+def test_an_arms_bootstrap_interval_does_not_depend_on_the_other_arms():
+    """Adding an arm to a sweep leaves the CIs the report gave the others."""
+    scores = {"fixed": np.array([1385.0, 1512.0, 1358.0, 1218.0, 1507.0]),
+              "variable": np.array([1965.0, 1836.0, 1798.0, 1775.0, 1922.0])}
+    alone = interval_estimates({"variable": scores["variable"]}, iqm)[1]["variable"]
+    assert interval_estimates(scores, iqm)[1]["variable"] == alone
