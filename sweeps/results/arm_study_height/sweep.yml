@@ -13,7 +13,7 @@ eval_episodes: 5
 arms:
 - env: sb3_vic/KukaCircleHeight-VariableGain-v0
   env_kwargs: &id001
-    circle:
+    circle: &id002
       per_seed:
       - 0
       - 1
@@ -77,5 +77,70 @@ arms:
   - 4
 - env: sb3_vic/KukaCircleHeight-Torque-v0
   env_kwargs: *id001
+  seeds:
+  - 4
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs:
+    circle: *id002
+    kp:
+    - - 90.0
+      - 90.0
+      - 45.0
+      - 45.0
+      - 15.0
+      - 9.0
+      - 3.0
+  seeds:
+  - 0
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs:
+    circle: *id002
+    kp:
+    - - 90.0
+      - 90.0
+      - 45.0
+      - 45.0
+      - 15.0
+      - 9.0
+      - 3.0
+  seeds:
+  - 1
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs:
+    circle: *id002
+    kp:
+    - - 90.0
+      - 90.0
+      - 45.0
+      - 45.0
+      - 15.0
+      - 9.0
+      - 3.0
+  seeds:
+  - 2
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs:
+    circle: *id002
+    kp:
+    - - 90.0
+      - 90.0
+      - 45.0
+      - 45.0
+      - 15.0
+      - 9.0
+      - 3.0
+  seeds:
+  - 3
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs:
+    circle: *id002
+    kp:
+    - - 90.0
+      - 90.0
+      - 45.0
+      - 45.0
+      - 15.0
+      - 9.0
+      - 3.0
   seeds:
   - 4
