@@ -22,17 +22,17 @@ eval_freq: 10000
 eval_episodes: 5
 arms:
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: &circles {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}, seeds: [0]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [0]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: &soft_fixed_gain {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [0]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [0]}
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: *circles, seeds: [1]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [1]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [1]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [1]}
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: *circles, seeds: [2]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [2]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [2]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [2]}
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: *circles, seeds: [3]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [3]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [3]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [3]}
   - {env: sb3_vic/KukaCircleStiffness-VariableGain-v0, env_kwargs: *circles, seeds: [4]}
-  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [4]}
+  - {env: sb3_vic/KukaCircleStiffness-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [4]}
   - {env: sb3_vic/KukaCircleStiffness-Torque-v0, env_kwargs: *circles, seeds: [4]}
