@@ -5,6 +5,7 @@ n_timesteps: 300000
 seeds:
 - 0
 - 1
+- 2
 eval_freq: 10000
 eval_episodes: 5
 arms:
