@@ -8,6 +8,9 @@
 # Rule, written before any run: the arm's recommended learner (README, default_algo) is the one of TD3 and
 # SAC with the lower median wall clock to a first solved evaluation over its three seeds (a seed that never
 # solves counts as its whole run); SAC stays if they tie within 10 %, since only SAC solved before.
+# Result: TD3 first solved at 90k / 130k / 120k steps (821 / 973 / 952 s, this sitting), finals solved 5, 3 and 5
+# of 5; SAC at 120k / 70k / 160k (534 / 313 s in an earlier, faster sitting, 2080 s in this one) -> SAC's
+# median 534 s against TD3's 952 s: SAC stays (docs/ARM_TASK.md, section 13, on why the wall clock is weak here).
 out: sweeps/results/kuka_td3
 algo: td3
 backend: sbx
