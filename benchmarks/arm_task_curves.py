@@ -26,9 +26,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("sweep_dirs", type=Path, nargs="+")
     parser.add_argument("out", type=Path)
+    parser.add_argument("--arm-contains", default="", help="only the arms whose label contains this, e.g. VariableGain")
+    parser.add_argument("--seeds", type=int, nargs="+", help="only these seeds (default: all)")
     args = parser.parse_args()
     trials = [json.loads(f.read_text()) | {"folder": f.parent}
               for sweep_dir in args.sweep_dirs for f in sorted((sweep_dir / "trials").glob("*/result.json"))]
+    trials = [t for t in trials if args.arm_contains in t["arm"] and (args.seeds is None or t["seed"] in args.seeds)]
+    if not trials:
+        parser.error(f"no finished trial in {', '.join(map(str, args.sweep_dirs))} matches the filters")
     arms = list(dict.fromkeys(t["arm"] for t in trials))
     colours = dict(zip(arms, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
     words = [set(arm.split(" ")) for arm in arms]

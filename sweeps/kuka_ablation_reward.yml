@@ -4,7 +4,7 @@
 # "Before" is the same trials with the package's first reward, reward "linear", and nothing else changed.
 #   python -m sb3_vic.sweep sweeps/kuka_ablation_reward.yml
 #   python benchmarks/arm_task_curves.py sweeps/results/kuka_ablation_reward sweeps/results/kuka_ablation_tool \
-#       sweeps/results/arm_study_height docs/arm_ablation_curves.png
+#       sweeps/results/arm_study_height docs/arm_ablation_curves.png --arm-contains VariableGain --seeds 0 1 2
 # "Solved" is physical (circle, force, contact, progress), so it compares across rewards; returns do not.
 # Rule, written before any run: the tuned reward is confirmed as needed if the linear reward solves fewer of
 # the 3 seeds' finals (a seed solves when at least 3 of its 5 final episodes do) than the tuned reward's 3;
