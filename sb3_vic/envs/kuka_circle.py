@@ -183,8 +183,8 @@ class KukaCircleEnv(ImpedanceEnv):
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
     """
 
-    #: under the ids' defaults SAC and TD3 both first solve at a median 120k steps (3 seeds each); SAC by the
-    #: rule of sweeps/kuka_td3.yml (the lower median wall clock) and for its more robust finals (docs/ARM_TASK.md, section 13)
+    #: under the ids' defaults SAC and TD3 both first solve at a median 120k steps (3 seeds each); SAC by the rule
+    #: of sweeps/kuka_td3.yml (the lower median wall clock) and for its more robust finals (docs/ARM_TASK.md, sec. 13)
     default_algo = "sac"
     camera = {"target": (0.55, 0.0, 0.85), "distance": 1.6, "yaw": 50.0, "pitch": -30.0}
     joint_names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7")
