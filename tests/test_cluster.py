@@ -62,20 +62,22 @@ def test_a_sweep_on_two_nodes_resumes_and_reports(cluster, tmp_path):
 def test_a_node_that_dies_mid_sweep_loses_only_its_running_trial_which_is_retried(cluster, tmp_path):
     head, worker = cluster
     sweep = sweep_config(tmp_path, [0, 1])
-    removed = threading.Event()
+    removed, sweep_over = threading.Event(), threading.Event()
 
     def remove_the_second_node_once_both_trials_run():
         """Both of the cluster's CPUs taken: one trial runs on each node (the cluster has its nodes before the
         sweep starts; Ray leaves a resource with nothing free out of ``available_resources``)."""
-        while not removed.is_set():
+        while not (removed.is_set() or sweep_over.is_set()):
             if ray.is_initialized() and ray.available_resources().get("CPU", 0.0) == 0.0:
                 head.remove_node(worker)
                 removed.set()
             time.sleep(0.1)
 
-    killer = threading.Thread(target=remove_the_second_node_once_both_trials_run, daemon=True)
+    killer = threading.Thread(target=remove_the_second_node_once_both_trials_run)
     killer.start()
     counts = run_sweep(sweep, address=head.address)
+    sweep_over.set()
+    killer.join()
     assert removed.is_set()
     assert counts["done"] == 2 and counts["failed"] == 0
     done = records(tmp_path)
