@@ -10,6 +10,8 @@
 # the 3 seeds' finals (a seed solves when at least 3 of its 5 final episodes do) than the tuned reward's 3;
 # if it solves as many, the docs say that the linear reward also learns the task on SBX, and the default
 # is revisited on 5 seeds before the friction and stiffness panels run under it.
+# Result (2026-12-17): the linear reward solves 0 of 3 seeds' finals (0 of 5 episodes each; all press still on
+# the circle, progress -0.00 to 0.04), so the tuned reward is needed. docs/ARM_TASK.md section 14.
 out: sweeps/results/kuka_ablation_reward
 algo: sac
 backend: sbx

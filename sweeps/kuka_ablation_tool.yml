@@ -10,6 +10,8 @@
 # solved evaluation over the 3 seeds comes at least 30k steps later than the sphere's (a seed that never
 # solves counts as 300k), and that it does not otherwise; the sphere stays the default either way, for the
 # stiffness panel's physics.
+# Result (2026-12-17): the flange first solves at 80k, 190k and never (median 190k against the sphere's 100k), so
+# the sphere speeds learning; finals 0, 5 and 3 of 5 episodes, the force missed. docs/ARM_TASK.md section 14.
 out: sweeps/results/kuka_ablation_tool
 algo: sac
 backend: sbx
