@@ -75,9 +75,11 @@ def test_a_node_that_dies_mid_sweep_loses_only_its_running_trial_which_is_retrie
 
     killer = threading.Thread(target=remove_the_second_node_once_both_trials_run)
     killer.start()
-    counts = run_sweep(sweep, address=head.address)
-    sweep_over.set()
-    killer.join()
+    try:
+        counts = run_sweep(sweep, address=head.address)
+    finally:  # a sweep that raises must not leave the thread polling
+        sweep_over.set()
+        killer.join()
     assert removed.is_set()
     assert counts["done"] == 2 and counts["failed"] == 0
     done = records(tmp_path)
