@@ -33,7 +33,7 @@ from sb3_vic.evaluation import (
 )
 from sb3_vic.plots import plt
 from sb3_vic.registration import robot_class
-from sb3_vic.runs import folder_name
+from sb3_vic.runs import env_kwargs_of, folder_name
 
 
 def write_gif(frames: list[np.ndarray], path: Path, dt: float) -> None:
@@ -52,9 +52,11 @@ def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> Non
     """``--reality-gap`` or ``--robustness``: one model under each of the robot's conditions of ``kind``."""
     try:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
-        env_id = evaluation_env_id(args.model, args.env, run_config_of(args.model))
+        config = run_config_of(args.model)
+        env_id = evaluation_env_id(args.model, args.env, config)
         robot = robot_class(env_id)
-        conditions = {"ideal": {}, **robot.reality_gaps} if kind == "reality_gap" else dict(robot.robustness)
+        conditions = ({"ideal": {}, **robot.reality_gaps} if kind == "reality_gap"
+                      else robot.robustness({**env_kwargs_of(config), **env_kwargs}))
         results = episodes_by_condition(args.model, env_id, env_kwargs, conditions, seeds)
     except (ConfigError, ValueError) as error:
         sys.exit(f"sb3_vic.evaluate: error: {error}")

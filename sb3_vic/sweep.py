@@ -163,8 +163,10 @@ def robustness(model: Path, seeds: list[int]) -> dict[str, dict[str, float]]:
     """The mean metrics of ``model`` on ``seeds`` under each of its robot's ``robustness`` conditions, by label."""
     from sb3_vic.evaluation import episode_metrics, episodes_by_condition, run_config_of, summary
     from sb3_vic.registration import robot_class
+    from sb3_vic.runs import env_kwargs_of
 
-    conditions = robot_class(run_config_of(model)["env_id"]).robustness
+    config = run_config_of(model)
+    conditions = robot_class(config["env_id"]).robustness(env_kwargs_of(config))
     return {label: summary([episode_metrics(e) for e in episodes])
             for label, episodes in episodes_by_condition(model, None, {}, conditions, seeds).items()}
 

@@ -354,3 +354,28 @@ def test_table_heights_out_of_reach_are_refused_and_the_edges_start_over_the_tab
             assert 0.03 < env.tool_pose()[0][2] - height < 0.25, (tool, height, seed)
         env.close()
 
+
+
+@pytest.mark.parametrize("task, labels, attribute", [
+    ("KukaCircleHeight", ["table 0.80 m", "table 0.85 m", "table 0.90 m", "table 0.95 m", "table 1.00 m"],
+     "table_height"),
+    ("KukaCircleFriction", ["friction 0.00", "friction 0.25", "friction 0.50", "friction 0.75", "friction 1.00"],
+     "table_friction"),
+    ("KukaCircleStiffness", ["stiffness 50 N/m", "stiffness 162 N/m", "stiffness 275 N/m", "stiffness 388 N/m",
+                             "stiffness 500 N/m"], "table_stiffness"),
+    ("KukaCircle", ["table 0.80 m", "table 0.85 m", "table 0.90 m", "table 0.95 m", "table 1.00 m"],
+     "table_height"),
+])
+def test_robustness_spans_each_tasks_own_uncertainty_and_builds_with_the_ids_kwargs(task, labels, attribute):
+    """A friction policy is tested across frictions, not table heights (which its id's friction range refuses)."""
+    from sb3_vic.registration import id_defaults
+
+    id_ = f"sb3_vic/{task}-VariableGain-v0"
+    conditions = KukaCircleEnv.robustness(id_defaults(id_))
+    assert list(conditions) == labels
+    for overrides in conditions.values():
+        env = gym.make(id_, **{**id_defaults(id_), **overrides})  # as a saved run's kwargs rebuild it
+        env.reset(seed=0)
+        (value, _), = overrides.values()
+        assert getattr(env.unwrapped, attribute) == pytest.approx(value)
+        env.close()

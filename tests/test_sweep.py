@@ -99,7 +99,7 @@ def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
         # the final measurement's first episode, step by step, gives back its metrics without the model
         episode = load_episode(r.parent / record["run_dir"] / FINAL_EPISODE, HopperEnv)
         assert episode_metrics(episode)["return"] == pytest.approx(record["final_metrics"]["return"])
-        assert list(record["robustness"]) == list(HopperEnv.robustness)  # the grounds at -5, 0 and +5 cm
+        assert list(record["robustness"]) == list(HopperEnv.robustness({}))  # the grounds at -5, 0 and +5 cm
         assert all(0.0 <= m["solved"] <= 1.0 for m in record["robustness"].values())
     out = report(tmp_path / "sweep")  # the robot's figures of each arm's best trial, and the robustness table
     assert {p.name for p in (out / "best_episodes").rglob("*.png")} == {"impedance_profile.png", "comparison.png"}

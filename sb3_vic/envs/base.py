@@ -86,8 +86,6 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     reality_gaps: ClassVar[dict[str, dict[str, Any]]] = {
         "delay 1 step": {"actuator": {"delay": 1}}, "delay 4 steps": {"actuator": {"delay": 4}},
         "motor 80 %": {"actuator": {"strength": 0.8}}}
-    #: ``evaluate --robustness``: env kwargs by label, across the task's uncertainty (none by default)
-    robustness: ClassVar[dict[str, dict[str, Any]]] = {}
     #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (README, "Train from the command line")
     default_algo: ClassVar[str] = "td3"
     #: "solved", as ``{metric: (op, threshold)}`` with op ``"<"``, ``"<="``, ``">"`` or ``">="``: all must hold
@@ -213,6 +211,12 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         """Figures (``{file name: matplotlib Figure}``) of one episode per policy, keyed by the policy's
         name; the first figure is the one TensorBoard shows at each evaluation."""
         raise NotImplementedError
+
+    @classmethod
+    def robustness(cls, env_kwargs: dict[str, Any]) -> dict[str, dict[str, Any]]:
+        """``evaluate --robustness``: env kwargs by label, across the uncertainty of the task that
+        ``env_kwargs`` pose (the evaluated env's kwargs, the id's defaults included); none by default."""
+        return {}
 
     @classmethod
     def solved(cls, metrics: dict[str, float]) -> bool:

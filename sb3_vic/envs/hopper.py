@@ -128,9 +128,6 @@ class HopperEnv(ImpedanceEnv):
         "friction": {"actuator": {"coulomb": 0.05, "viscous": 0.005}},
         "all of them (delay 2 ms)": {"actuator": {"delay": 2, "strength": 0.9, "coulomb": 0.05, "viscous": 0.005}},
     }
-    #: the paper's hardware test: fixed grounds 5 cm below, at and 5 cm above the nominal floor
-    robustness = {f"ground {h:+.0f} cm": {"ground_range": (h / 100, h / 100), "randomize_ground": True}
-                  for h in (-5, 0, 5)}
     #: hopping: at least two hops per episode, of 0.1 m on average
     solved_criteria = {"hops": (">=", 2.0), "jump_height_mean": (">=", MIN_JUMP_HEIGHT)}
 
@@ -338,6 +335,12 @@ class HopperEnv(ImpedanceEnv):
                 "contact_force": self._peak_force, "in_contact": self._in_contact}
 
     # --- what generic code asks of the robot --------------------------------------------
+    @classmethod
+    def robustness(cls, env_kwargs: dict[str, Any]) -> dict[str, dict[str, Any]]:
+        """The paper's hardware test, whatever the task: fixed grounds 5 cm below, at and 5 cm above the floor."""
+        return {f"ground {h:+.0f} cm": {"ground_range": (h / 100, h / 100), "randomize_ground": True}
+                for h in (-5, 0, 5)}
+
     @classmethod
     def episode_metrics(cls, infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
         """Hops of one episode.

@@ -41,6 +41,9 @@ APPROACH_TIME = 1.0  # s: the metrics leave out an episode's first second, in wh
 #: of the draws at 1.1 m, 58 % at 0.8 m, 7 % at 0.5 m, and at 1.2 m 19 of 20 resets found none in 100 draws;
 #: the sphere's tip hangs 13.5 cm lower: 3.3 % at 1.0 m, 0.75 % at 1.05 m, 38 % at 0.5 m)
 MAX_TABLE_HEIGHT = {"flange": 1.1, "sphere": 1.0}
+#: the uncertainty kwargs (at most one per task), with the label of one fixed value for ``robustness``
+UNCERTAINTY_LABELS = {"table_height_range": "table {:.2f} m", "friction_range": "friction {:.2f}",
+                      "stiffness_range": "stiffness {:.0f} N/m"}
 START_DRAWS = 1000  # at most, per reset: all fail with probability < 1e-14 at 0.5 m and at each tool's maximum
 
 #: the six circles (centre x, centre y, radius; m) of the ``circle`` kwarg
@@ -210,8 +213,6 @@ class KukaCircleEnv(ImpedanceEnv):
         "friction": {"actuator": {"coulomb": 1.0, "viscous": 0.5}},
         "all of them (delay 4 ms)": {"actuator": {"delay": 2, "strength": 0.9, "coulomb": 1.0, "viscous": 0.5}},
     }
-    #: the table heights of KukaCircleHeight's range, one at a time
-    robustness = {f"table {h:.2f} m": {"table_height_range": (h, h)} for h in (0.8, 0.85, 0.9, 0.95, 1.0)}
     #: drawing the circle with the target force, over the episode after the approach. ``circle_progress``
     #: asks for motion: without it a tool pressed still on one point of the circle counts as solved (2 of 5
     #: episodes of a nominal-map policy at 60k steps did, at 0.001-0.01 m/s); the scripted controller, whose
@@ -433,6 +434,16 @@ class KukaCircleEnv(ImpedanceEnv):
                 "in_contact": self._force > 0.0, "link_contact": self._other_contact}
 
     # --- what generic code asks of the robot --------------------------------------------
+    @classmethod
+    def robustness(cls, env_kwargs: dict[str, Any]) -> dict[str, dict[str, Any]]:
+        """Five values evenly across the task's uncertainty, one at a time: the range that ``env_kwargs``
+        set (table height in m, friction coefficient or table stiffness in N/m), or KukaCircleHeight's
+        0.8-1.0 m tables for a task without one."""
+        name, (low, high) = next(((name, env_kwargs[name]) for name in UNCERTAINTY_LABELS
+                                  if env_kwargs.get(name) is not None), ("table_height_range", (0.8, 1.0)))
+        return {UNCERTAINTY_LABELS[name].format(value): {name: (value, value)}
+                for value in np.linspace(float(low), float(high), 5).tolist()}
+
     @classmethod
     def episode_metrics(cls, infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
         """Over the episode after its first ``APPROACH_TIME`` seconds: the mean circle error (m), the
