@@ -28,12 +28,13 @@ from sb3_vic.evaluation import (
     episodes_by_condition,
     evaluate_model,
     evaluation_env_id,
+    evaluation_kwargs,
     run_config_of,
     summary,
 )
 from sb3_vic.plots import plt
 from sb3_vic.registration import robot_class
-from sb3_vic.runs import env_kwargs_of, folder_name
+from sb3_vic.runs import folder_name
 
 
 def write_gif(frames: list[np.ndarray], path: Path, dt: float) -> None:
@@ -56,7 +57,7 @@ def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> Non
         env_id = evaluation_env_id(args.model, args.env, config)
         robot = robot_class(env_id)
         conditions = ({"ideal": {}, **robot.reality_gaps} if kind == "reality_gap"
-                      else robot.robustness({**env_kwargs_of(config), **env_kwargs}))
+                      else robot.robustness(evaluation_kwargs(config, env_id, env_kwargs)))
         results = episodes_by_condition(args.model, env_id, env_kwargs, conditions, seeds)
     except (ConfigError, ValueError) as error:
         sys.exit(f"sb3_vic.evaluate: error: {error}")

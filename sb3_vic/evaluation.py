@@ -15,7 +15,7 @@ from sb3_vic import runs
 from sb3_vic.algos import algo_class
 from sb3_vic.config import ConfigError
 from sb3_vic.envs import ImpedanceEnv
-from sb3_vic.registration import resolve_env_id, robot_class, variant_of
+from sb3_vic.registration import kwargs_for_another_task, resolve_env_id, robot_class, variant_of
 
 
 @dataclass
@@ -78,10 +78,10 @@ def command_chatter(infos: list[dict[str, Any]]) -> dict[str, float]:
 
 def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
                 ) -> tuple[BaseAlgorithm, str, dict[str, Any], VecNormalize | None]:
-    """The model, its env id and kwargs (from the run's config.yml unless given), and its VecNormalize."""
+    """The model, its env id and kwargs (:func:`evaluation_kwargs`), and its VecNormalize."""
     config = run_config_of(model_path)
     env_id = evaluation_env_id(model_path, env_id, config)
-    kwargs = {**runs.env_kwargs_of(config), **env_kwargs}
+    kwargs = evaluation_kwargs(config, env_id, env_kwargs)
     model = algo_class(config.get("algo", "td3"), config.get("backend", "sb3")).load(model_path, device="cpu")
     normalizer = None
     stats = model_path.parent / "vecnormalize.pkl"
@@ -97,6 +97,16 @@ def run_config_of(model_path: Path) -> dict[str, Any]:
         raise ConfigError(f"no model file at {model_path}")
     run_dir = runs.run_folder_of(model_path)
     return runs.read_run_config(run_dir) if run_dir else {}
+
+
+def evaluation_kwargs(config: dict[str, Any], env_id: str, env_kwargs: dict[str, Any]) -> dict[str, Any]:
+    """The env kwargs to evaluate a run (its ``config``) on ``env_id``: the run's, moved onto ``env_id``'s
+    task where that is another task than the run's (another uncertainty: its own, not the run's), with
+    ``env_kwargs`` on top."""
+    recorded, env_id = runs.env_kwargs_of(config), resolve_env_id(env_id)
+    if "env_id" in config and resolve_env_id(config["env_id"]) != env_id:
+        recorded = kwargs_for_another_task(recorded, resolve_env_id(config["env_id"]), env_id)
+    return {**recorded, **env_kwargs}
 
 
 def evaluation_env_id(model_path: Path, env_id: str | None, config: dict[str, Any]) -> str:

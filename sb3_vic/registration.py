@@ -144,10 +144,31 @@ def id_defaults(id_: str) -> dict[str, Any]:
 def constructor_defaults(id_: str) -> dict[str, Any]:
     """The constructor defaults of a registered id's env class, parametrisation and tracking reward
     (``render_mode`` aside), before the id's registered kwargs."""
-    task, control, tracking = variant_of(id_)
-    classes = [TASKS[task].env_class, CONTROLS[control], *([TrajectoryTrackingReward] if tracking else [])]
-    return {name: param.default for cls in classes for name, param in _parameters(cls).items()
+    return {name: param.default for cls in _classes(id_) for name, param in _parameters(cls).items()
             if param.default is not inspect.Parameter.empty and name != "render_mode"}
+
+
+def kwargs_for_another_task(kwargs: dict[str, Any], from_id: str, to_id: str) -> dict[str, Any]:
+    """The env kwargs of a run on ``from_id`` (its recorded defaults and given kwargs) for ``to_id``,
+    another task of the same robot and control: ``from_id``'s task kwargs (its uncertainty) go back to
+    the constructor's defaults and ``to_id``'s take their place, and kwargs that ``to_id`` does not take
+    (the tracking reward's) are dropped; the rest (gains, target map, reward) keep the policy's meaning.
+
+    >>> height, friction = (env_id(task, "VariableGain") for task in ("KukaCircleHeight", "KukaCircleFriction"))
+    >>> kwargs_for_another_task({"table_height_range": (0.8, 1.0), "circle": 2, "reward": "tuned"}, height, friction)
+    {'table_height_range': None, 'circle': 2, 'reward': 'tuned', 'friction_range': (0.0, 1.0)}
+    """
+    (task, _, _), (other_task, _, _) = variant_of(from_id), variant_of(to_id)
+    defaults = constructor_defaults(to_id)
+    moved = {**kwargs, **{name: defaults[name] for name in TASKS[task].env_kwargs}, **TASKS[other_task].env_kwargs}
+    accepted = {name for cls in _classes(to_id) for name in _parameters(cls)}
+    return {name: value for name, value in moved.items() if name in accepted}
+
+
+def _classes(id_: str) -> list[type]:
+    """The env class, parametrisation and (for a tracking id) tracking reward that build ``id_``."""
+    task, control, tracking = variant_of(id_)
+    return [TASKS[task].env_class, CONTROLS[control], *([TrajectoryTrackingReward] if tracking else [])]
 
 
 def robot_class(id_: str) -> type[ImpedanceEnv]:

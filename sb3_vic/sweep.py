@@ -161,12 +161,11 @@ def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
 
 def robustness(model: Path, seeds: list[int]) -> dict[str, dict[str, float]]:
     """The mean metrics of ``model`` on ``seeds`` under each of its robot's ``robustness`` conditions, by label."""
-    from sb3_vic.evaluation import episode_metrics, episodes_by_condition, run_config_of, summary
+    from sb3_vic.evaluation import episode_metrics, episodes_by_condition, evaluation_kwargs, run_config_of, summary
     from sb3_vic.registration import robot_class
-    from sb3_vic.runs import env_kwargs_of
 
     config = run_config_of(model)
-    conditions = robot_class(config["env_id"]).robustness(env_kwargs_of(config))
+    conditions = robot_class(config["env_id"]).robustness(evaluation_kwargs(config, config["env_id"], {}))
     return {label: summary([episode_metrics(e) for e in episodes])
             for label, episodes in episodes_by_condition(model, None, {}, conditions, seeds).items()}
 

@@ -11,7 +11,7 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from sb3_vic.envs.hopper import MIN_FLIGHT_TIME
 from sb3_vic.evaluate import main as evaluate
-from sb3_vic.evaluation import episode_metrics, evaluate_model, load_episode, save_episode
+from sb3_vic.evaluation import episode_metrics, evaluate_model, load_episode, load_policy, save_episode
 from sb3_vic.train import main as train
 
 TINY = ["-n", "300", "--eval-freq", "150", "--eval-episodes", "1", "--no-progress",
@@ -125,6 +125,21 @@ def test_another_robot_or_control_is_refused_but_another_task_of_the_same_is_not
     evaluate(["--model", arm, "--env", "sb3_vic/KukaCircle-VariableGain-v0", "--episodes", "1", "--out", str(tmp_path)])
     assert json.loads((tmp_path / "metrics.json").read_text())["KukaCircleHeight-VariableGain-v0_1"]["env_id"] == \
         "sb3_vic/KukaCircle-VariableGain-v0"
+
+
+def test_another_task_takes_its_own_uncertainty_not_the_runs(runs):
+    """A policy trained on random table heights, tested on the fixed table or on random frictions, gets
+    that task's table, not the heights its run recorded."""
+    model = runs["arm"] / "final_model.zip"
+    uncertainty = ("table_height_range", "friction_range", "stiffness_range")
+    for env_id, expected in (("sb3_vic/KukaCircleHeight-VariableGain-v0", ((0.8, 1.0), None, None)),
+                             ("sb3_vic/KukaCircle-VariableGain-v0", (None, None, None)),
+                             ("sb3_vic/KukaCircleFriction-VariableGain-v0", (None, (0.0, 1.0), None))):
+        _, _, kwargs, _ = load_policy(model, env_id, {})
+        assert tuple(None if kwargs[k] is None else tuple(kwargs[k]) for k in uncertainty) == expected
+        assert kwargs["target_map"] == "relative" and kwargs["reward"] == "tuned"  # the policy's meaning kept
+    _, _, kwargs, _ = load_policy(runs["hopper"] / "final_model.zip", "sb3_vic/Hopper-VariableGain-Tracking-v0", {})
+    gym.make("sb3_vic/Hopper-VariableGain-Tracking-v0", **kwargs).close()  # the tracking id's own k
 
 
 def test_compare_of_ids_with_different_terms_and_of_two_robots(runs, tmp_path, capsys):
