@@ -8,6 +8,7 @@ from conftest import rollout
 
 from sb3_vic.envs import KukaCircleEnv
 from sb3_vic.envs.kuka_circle import HOME, KUKA_DAMPING, LWR_JOINT_LIMITS
+from sb3_vic.registration import id_defaults
 from sb3_vic.scripted import DOWN, run_episode
 
 KUKA_IDS = [i for i in __import__("sb3_vic").registered_ids() if "Kuka" in i]
@@ -355,7 +356,6 @@ def test_table_heights_out_of_reach_are_refused_and_the_edges_start_over_the_tab
         env.close()
 
 
-
 @pytest.mark.parametrize("task, labels, attribute", [
     ("KukaCircleHeight", ["table 0.80 m", "table 0.85 m", "table 0.90 m", "table 0.95 m", "table 1.00 m"],
      "table_height"),
@@ -368,8 +368,6 @@ def test_table_heights_out_of_reach_are_refused_and_the_edges_start_over_the_tab
 ])
 def test_robustness_spans_each_tasks_own_uncertainty_and_builds_with_the_ids_kwargs(task, labels, attribute):
     """A friction policy is tested across frictions, not table heights (which its id's friction range refuses)."""
-    from sb3_vic.registration import id_defaults
-
     id_ = f"sb3_vic/{task}-VariableGain-v0"
     conditions = KukaCircleEnv.robustness(id_defaults(id_))
     assert list(conditions) == labels
