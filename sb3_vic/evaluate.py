@@ -28,7 +28,7 @@ from sb3_vic.evaluation import (
     episodes_by_condition,
     evaluate_model,
     evaluation_env_id,
-    evaluation_kwargs,
+    robustness_conditions,
     run_config_of,
     summary,
 )
@@ -53,11 +53,9 @@ def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> Non
     """``--reality-gap`` or ``--robustness``: one model under each of the robot's conditions of ``kind``."""
     try:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
-        config = run_config_of(args.model)
-        env_id = evaluation_env_id(args.model, args.env, config)
-        robot = robot_class(env_id)
-        conditions = ({"ideal": {}, **robot.reality_gaps} if kind == "reality_gap"
-                      else robot.robustness(evaluation_kwargs(config, env_id, env_kwargs)))
+        env_id = evaluation_env_id(args.model, args.env, run_config_of(args.model))
+        conditions = ({"ideal": {}, **robot_class(env_id).reality_gaps} if kind == "reality_gap"
+                      else robustness_conditions(args.model, env_id, env_kwargs))
         results = episodes_by_condition(args.model, env_id, env_kwargs, conditions, seeds)
     except (ConfigError, ValueError) as error:
         sys.exit(f"sb3_vic.evaluate: error: {error}")
@@ -105,7 +103,8 @@ def main(argv: list[str] | None = None) -> None:
                             help="run under the robot's actuator perturbations (delay, strength, friction) and print "
                                  "how each metric changes against the ideal simulator")
     conditions.add_argument("--robustness", action="store_true",
-                            help="run across the robot's uncertainty range (arm: 5 table heights; hopper: 3 grounds)")
+                            help="run across the task's uncertainty range (arm: 5 heights, frictions or stiffnesses; "
+                                 "hopper: 3 grounds)")
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error("--episodes must be >= 1")

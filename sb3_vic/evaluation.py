@@ -109,6 +109,15 @@ def evaluation_kwargs(config: dict[str, Any], env_id: str, env_kwargs: dict[str,
     return {**recorded, **env_kwargs}
 
 
+def robustness_conditions(model_path: Path, env_id: str | None,
+                          env_kwargs: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """The robot's ``robustness`` conditions (env kwargs by label) for ``model_path`` on ``env_id`` (None: its
+    run's) with ``env_kwargs``: across the uncertainty of the task it is evaluated on."""
+    config = run_config_of(model_path)
+    env_id = evaluation_env_id(model_path, env_id, config)
+    return robot_class(env_id).robustness(evaluation_kwargs(config, env_id, env_kwargs))
+
+
 def evaluation_env_id(model_path: Path, env_id: str | None, config: dict[str, Any]) -> str:
     """The id to evaluate ``model_path`` on: ``env_id``, checked against its run's ``config``, or the run's."""
     if env_id is None and "env_id" not in config:

@@ -161,11 +161,9 @@ def trial_config(trial: Trial, sweep: dict[str, Any]) -> dict[str, Any]:
 
 def robustness(model: Path, seeds: list[int]) -> dict[str, dict[str, float]]:
     """The mean metrics of ``model`` on ``seeds`` under each of its robot's ``robustness`` conditions, by label."""
-    from sb3_vic.evaluation import episode_metrics, episodes_by_condition, evaluation_kwargs, run_config_of, summary
-    from sb3_vic.registration import robot_class
+    from sb3_vic.evaluation import episode_metrics, episodes_by_condition, robustness_conditions, summary
 
-    config = run_config_of(model)
-    conditions = robot_class(config["env_id"]).robustness(evaluation_kwargs(config, config["env_id"], {}))
+    conditions = robustness_conditions(model, None, {})
     return {label: summary([episode_metrics(e) for e in episodes])
             for label, episodes in episodes_by_condition(model, None, {}, conditions, seeds).items()}
 
