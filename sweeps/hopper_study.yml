@@ -6,10 +6,21 @@
 # budget per arm), copied into hopper_study_zoo.yml with the tracking ids given their base id's entry.
 # Seeds 0-4 of every arm come first and seeds 5-9 of the three main arms after them, so that a study cut
 # short is balanced; the authors' height reward ("new_max") runs last on the three main arms.
-# 70 trials of 150k TD3 steps: measured 24-26 minutes each here for the [128, 128] entries, two side by
+# 70 trials (75 since the rule below) of 150k TD3 steps: measured 24-26 minutes each here for the [128, 128] entries, two side by
 # side (about 13-14 h in all). Restarted on 2026-12-13 when the hopper's ids took action_filter 0.15
 # (sweeps/hopper_filter.yml); the torque arm's seeds 0-4 under the unfiltered defaults are in git history
 # (sweeps/results/hopper_study at commit e3224d6).
+# Rule added on 2026-12-18, after 30 trials (seeds 0-4 of the first four arms) and before any later one:
+# - Fixed Kp 10 scored highest of the fixed gains (230 against Kp 5's 210). The paper compares variable gain
+#   with the best fixed gain, so Kp 10 gets seeds 5-9 too, after the main arms' seeds 5-9 and before the
+#   authors' height reward (75 trials in all). The verdict reports variable gain against Kp 5 (the comparison
+#   set before the study) and against Kp 10 (the best fixed gain, picked after seeing its seeds 0-4, so its
+#   margin carries that selection). The new_max arms stay at Kp 5, as set before.
+# - An arm's curve has flattened when the mean over its seeds of its last three evaluations (130k-150k
+#   steps) is within 5 % of the mean of the three before (100k-120k). Judged on all of an arm's seeds: at
+#   seeds 0-4 Kp 10 is flat (222 against 218, +1.7 %) and variable gain is not (166 against 147, +13 %).
+# - Because variable gain was still rising, sweeps/hopper_study_300k.yml (variable gain and Kp 10, seeds 0-2,
+#   300k steps) runs after this study, and the verdict says whether twice the budget changes the ordering.
 out: sweeps/results/hopper_study
 algo: td3
 conf_file: sweeps/hopper_study_zoo.yml
@@ -33,6 +44,9 @@ arms:
     env_kwargs: {kp: 5.0}
     seeds: [5, 6, 7, 8, 9]
   - env: sb3_vic/Hopper-VariableGain-v0
+    seeds: [5, 6, 7, 8, 9]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    env_kwargs: {kp: 10.0}
     seeds: [5, 6, 7, 8, 9]
   - env: sb3_vic/Hopper-Torque-v0
     env_kwargs: {height_reward: new_max}
