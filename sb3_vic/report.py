@@ -10,13 +10,14 @@ and writes to ``SWEEP_DIR/report/``:
   95 % CIs (the paper's "more reliably", as Agarwal et al. 2021 define it);
 - ``report.md`` and ``stats.json``: per arm, the number of trials, the mean and IQM of the final
   scores with 95 % CIs, the fraction that solved the task (final score >= ``solved_threshold`` of
-  the sweep config, or ``--solved``) and the fraction of final measurement episodes meeting the
-  robot's ``solved_criteria``; the median across trials of each robot metric of those episodes
-  (``result.json``'s ``final_metrics``, recorded by the sweep; "–" where no trial has a value,
-  e.g. a landing ratio when no trial landed, never NaN); and for each pair of arms the
-  probability that a trial of one scores higher than a trial of the other, with its 95 % CI; and,
-  where trials recorded it, each arm under the robot's robustness conditions (``result.json``'s
-  ``robustness``: the fraction of final episodes solved and the median return);
+  the sweep config, or ``--solved``), the fraction of final measurement episodes meeting the
+  robot's ``solved_criteria``, and how much the mean learning curve still rises at its end
+  (:func:`late_rise`: has the budget reached the plateau?); the median across trials of each
+  robot metric of those episodes (``result.json``'s ``final_metrics``, recorded by the sweep; "–"
+  where no trial has a value, e.g. a landing ratio when no trial landed, never NaN); for each pair
+  of arms the probability that a trial of one scores higher than a trial of the other, with its
+  95 % CI; and, where trials recorded it, each arm under the robot's robustness conditions
+  (``result.json``'s ``robustness``: the fraction of final episodes solved and the median return);
 - ``best_episodes/``: the robot's episode figures of each arm's best trial (highest final score), from
   the final episode the sweep saved (``final_episode.npz``), all arms in one figure (the arm's
   ``table_force.png``: the paper's Fig. 7) and each arm in its own folder (the hopper's
@@ -52,6 +53,8 @@ PAIR_RESAMPLES = 500
 #: keys of a trial's ``final_metrics`` left out of the metric table (so are the ``term/`` sums): the
 #: return is the score's, and ``solved`` has its own column
 NOT_ROBOT_METRICS = ("return", "solved")
+#: evaluations in each of the two windows that :func:`late_rise` compares
+PLATEAU_WINDOW = 3
 
 
 def _rliable():
@@ -126,6 +129,18 @@ def improvement_probabilities(finals: dict[str, np.ndarray], seed: int = 0) -> l
              "ci": tuple(float(c) for c in np.ravel(cis[key]))} for key in pairs]
 
 
+def late_rise(curves: np.ndarray, window: int = PLATEAU_WINDOW) -> tuple[float | None, float | None]:
+    """How much the mean of ``curves`` ``(trials, evaluations)`` still rises at its end: the mean of the last
+    ``window`` evaluations minus that of the ``window`` before, in score points and as a fraction of the
+    earlier window's magnitude (None where it is 0). Both None with fewer than ``2 * window`` evaluations.
+    A small fraction says the curve has flattened (the hopper study's rule: under 5 %)."""
+    mean = np.asarray(curves, dtype=float).mean(axis=0)
+    if len(mean) < 2 * window:
+        return None, None
+    before, last = mean[-2 * window:-window].mean(), mean[-window:].mean()
+    return float(last - before), float((last - before) / abs(before)) if before else None
+
+
 def load_trials(sweep_dir: Path) -> dict[str, list[dict]]:
     """Finished trials by arm, each with its evaluation ``timesteps``, ``curve`` (mean score) and ``final``."""
     arms: dict[str, list[dict]] = defaultdict(list)
@@ -158,6 +173,8 @@ def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
              if name not in NOT_ROBOT_METRICS and not name.startswith("term/")]
     rows = []
     for arm, trials in arms.items():
+        length = min(len(t["curve"]) for t in trials)
+        rise, rise_fraction = late_rise(np.array([t["curve"][:length] for t in trials]))
         measured = [t["final_metrics"]["solved"] for t in trials if "final_metrics" in t]
         medians = {}
         for name in names:
@@ -167,18 +184,23 @@ def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
         rows.append({"arm": arm, "n": len(trials), "mean": means[arm], "mean_ci": mean_cis[arm], "iqm": iqms[arm],
                      "iqm_ci": iqm_cis[arm], "solved": float(np.mean(finals[arm] >= solved)),
                      "criteria_solved": float(np.mean(measured)) if len(measured) == len(trials) else None,
-                     "metrics": medians})
+                     "late_rise": rise, "late_rise_fraction": rise_fraction, "metrics": medians})
     return rows
 
 
 def markdown(rows: list[dict], solved: float, improvements: list[dict]) -> str:
     """The report's tables: scores, robot metrics (if any trial recorded them) and improvement probabilities."""
     lines = [f"| arm | trials | mean final score [95% CI] | IQM [95% CI] | solved (score >= {solved:g}) "
-             "| final episodes meeting the robot's solved criteria |", "|---|---|---|---|---|---|"]
+             "| final episodes meeting the robot's solved criteria "
+             f"| late rise of the mean curve (last {PLATEAU_WINDOW} evaluations against the {PLATEAU_WINDOW} before) |",
+             "|---|---|---|---|---|---|---|"]
     for r in rows:
         criteria = "–" if r["criteria_solved"] is None else f"{r['criteria_solved']:.0%}"
+        rise = "–" if r["late_rise"] is None else f"{r['late_rise']:+.1f}" + (
+            "" if r["late_rise_fraction"] is None else f" ({r['late_rise_fraction']:+.1%})")
         lines.append(f"| {r['arm']} | {r['n']} | {r['mean']:.1f} [{r['mean_ci'][0]:.1f}, {r['mean_ci'][1]:.1f}] | "
-                     f"{r['iqm']:.1f} [{r['iqm_ci'][0]:.1f}, {r['iqm_ci'][1]:.1f}] | {r['solved']:.0%} | {criteria} |")
+                     f"{r['iqm']:.1f} [{r['iqm_ci'][0]:.1f}, {r['iqm_ci'][1]:.1f}] | {r['solved']:.0%} | {criteria} "
+                     f"| {rise} |")
     tables = ["\n".join(lines)]
     names = list(rows[0]["metrics"]) if rows else []
     if names:

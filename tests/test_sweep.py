@@ -10,7 +10,7 @@ import yaml
 
 from sb3_vic.envs import HopperEnv
 from sb3_vic.evaluation import episode_metrics, load_episode
-from sb3_vic.report import bootstrap_ci, curve_band, interval_estimates, iqm, report
+from sb3_vic.report import bootstrap_ci, curve_band, interval_estimates, iqm, late_rise, report
 from sb3_vic.sweep import FINAL_EPISODE, check_unchanged, expand, load_sweep, run_sweep, trial_config
 
 pytest.importorskip("ray")
@@ -230,7 +230,8 @@ def test_report_numbers_match_a_hand_computation(tmp_path):
     assert 1.0 <= low < 4.0 < high <= 10.0
     text = (out / "report.md").read_text()
     assert "| A | 4 | 4.0 [" in text and "| 50% |" in text
-    assert "| B | 3 | 5.0 [5.0, 5.0] | 5.0 [5.0, 5.0] | 100% |" in text
+    assert "| B | 3 | 5.0 [5.0, 5.0] | 5.0 [5.0, 5.0] | 100% | – | – |" in text  # 3 evaluations: no late rise
+    assert rows["B"]["late_rise"] is None and rows["B"]["late_rise_fraction"] is None
     for name in ("final_scores.png", "learning_curves.png", "best_runs.png", "performance_profiles.png"):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
     (pair,) = stats["improvement_probabilities"]  # P(A > B): 10 beats each 5, 1-3 lose to each: 3 of 12 pairs
@@ -262,6 +263,15 @@ def test_report_refuses_trials_of_one_arm_evaluated_at_different_steps(tmp_path)
     np.savez(root / "trials" / "a__seed=1" / "attempt_1" / "evaluations.npz", **{**data, "timesteps": [50, 100, 150]})
     with pytest.raises(ValueError, match=r"arm 'a' were evaluated at different steps \(\[50, 100, 150\]\.\.\. vs"):
         report(root)
+
+
+def test_late_rise_compares_the_mean_curves_last_evaluations_with_those_before():
+    curves = np.array([[0.0, 90.0, 100.0, 100.0, 100.0, 100.0, 104.0, 104.0, 104.0],
+                       [0.0, 110.0, 100.0, 100.0, 100.0, 100.0, 106.0, 106.0, 106.0]])
+    rise, fraction = late_rise(curves)  # windows of 3: mean 100 at evaluations 3-5, 105 at 6-8
+    assert rise == pytest.approx(5.0) and fraction == pytest.approx(0.05)
+    assert late_rise(curves[:, :5]) == (None, None)  # too short for two windows
+    assert late_rise(np.zeros((2, 6))) == (0.0, None)  # no fraction of a zero score
 
 
 def test_statistics_helpers():

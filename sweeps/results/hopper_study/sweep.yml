@@ -48,6 +48,15 @@ arms:
   - 7
   - 8
   - 9
+- env: sb3_vic/Hopper-FixedGain-v0
+  env_kwargs:
+    kp: 10.0
+  seeds:
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
 - env: sb3_vic/Hopper-Torque-v0
   env_kwargs:
     height_reward: new_max
