@@ -131,12 +131,13 @@ def main(argv: list[str] | None = None) -> None:
     rows = {name: [episode_metrics(e) for e in episodes] for name, (_, episodes) in results.items()}
     summaries = {name: summary(episode_rows) for name, episode_rows in rows.items()}
     table = Table(title=f"{args.episodes} deterministic episodes, seeds {seeds[0]}-{seeds[-1]} (means)")
-    keys = list(dict.fromkeys(k for values in summaries.values() for k in values))  # e.g. term/tracking in some
-    for column in ["model", "env", *keys]:
-        table.add_column(column, justify="left" if column in ("model", "env") else "right")
-    for name, values in summaries.items():
-        table.add_row(name, results[name][0].split("/")[-1], *(f"{values[k]:.3f}" if k in values else "–"
-                                                               for k in keys))
+    table.add_column("metric")
+    for name in summaries:  # one column per model, so that a dozen metrics fit a terminal
+        table.add_column(name, justify="right")
+    table.add_row("env", *(results[name][0].split("/")[-1] for name in summaries))
+    for key in dict.fromkeys(k for values in summaries.values() for k in values):  # e.g. term/tracking in some
+        table.add_row(key, *(f"{values[key]:.3f}" if np.isfinite(values.get(key, np.nan)) else "–"  # "–": not
+                             for values in summaries.values()))  # measured, e.g. no landing, no targets
     Console(width=250).print(table)
 
     metrics = {name: {"env_id": env_id, "seeds": seeds, "mean": summaries[name],

@@ -51,14 +51,15 @@ def rollout(model: BaseAlgorithm, env_id: str, seed: int, env_kwargs: dict[str, 
 
 
 def episode_metrics(episode: Episode) -> dict[str, float]:
-    """The return, each reward term's sum (``term/<name>``), the robot's own metrics, ``solved`` (0 or 1)
-    and the command's chatter (:func:`command_chatter`)."""
+    """The return, each reward term's sum (``term/<name>``), the robot's own metrics, ``solved`` (0 or 1),
+    the command's chatter (:func:`command_chatter`) and how well the joints follow the targets
+    (:func:`tracking_error`)."""
     metrics = {"return": episode.episode_return}
     for name in episode.infos[0]["reward_terms"]:
         metrics[f"term/{name}"] = float(sum(info["reward_terms"][name] for info in episode.infos))
     robot_metrics = episode.robot.episode_metrics(episode.infos, episode.dt)
     return {**metrics, **robot_metrics, "solved": float(episode.robot.solved(robot_metrics)),
-            **command_chatter(episode.infos)}
+            **command_chatter(episode.infos), "tracking_error": tracking_error(episode.infos)}
 
 
 def command_chatter(infos: list[dict[str, Any]]) -> dict[str, float]:
@@ -74,6 +75,16 @@ def command_chatter(infos: list[dict[str, Any]]) -> dict[str, float]:
     mean_kp = kp.mean()
     return {"gain_chatter": float(np.abs(np.diff(kp, axis=0)).mean() / mean_kp) if mean_kp > 0 else 0.0,
             "target_chatter": float(np.abs(np.diff(q_des, axis=0)).mean())}
+
+
+def tracking_error(infos: list[dict[str, Any]]) -> float:
+    """RMS over env steps and joints of ``q_des^t - q^{t+1}``, rad: the distance the tracking reward
+    penalises (``r_tt = -k ||q_des^t - q^{t+1}||^2``; Fig. 5 plots the two). NaN under torque control
+    (zero gains everywhere), which sets no targets."""
+    kp, q_des, q = (np.array([info[key] for info in infos]) for key in ("kp", "q_des", "q"))
+    if not np.any(kp > 0):
+        return float("nan")
+    return float(np.sqrt(np.mean((q_des - q) ** 2)))
 
 
 def load_policy(model_path: Path, env_id: str | None, env_kwargs: dict[str, Any]
@@ -193,5 +204,10 @@ def load_episode(path: Path, robot: type[ImpedanceEnv]) -> Episode:
 
 
 def summary(rows: list[dict[str, float]]) -> dict[str, float]:
-    """Mean of each metric over the episodes' metrics (NaNs ignored)."""
-    return {key: float(np.nanmean([row[key] for row in rows])) for key in rows[0]}
+    """Mean of each metric over the episodes' metrics, NaNs ignored (NaN where every episode's is NaN)."""
+    means = {}
+    for key in rows[0]:
+        values = np.array([row[key] for row in rows], dtype=float)
+        finite = values[np.isfinite(values)]
+        means[key] = float(finite.mean()) if finite.size else float("nan")
+    return means

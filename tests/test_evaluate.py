@@ -50,10 +50,11 @@ def test_hopper_files_metrics_and_video(runs, tmp_path):
     model = TD3.load(runs["hopper"] / "final_model.zip")
     env = gym.make("sb3_vic/Hopper-VariableGain-v0", episode_duration=1.0)
     obs, _ = env.reset(seed=5)
-    rewards, terms, contact, heights, forces = [], {}, [], [], []
+    rewards, terms, contact, heights, forces, errors = [], {}, [], [], [], []
     done = False
     while not done:
         obs, reward, terminated, truncated, info = env.step(model.predict(obs, deterministic=True)[0])
+        errors.append(info["q_des"] - info["q"])  # this step's target against the joints after it
         rewards.append(reward)
         for k, v in info["reward_terms"].items():
             terms[k] = terms.get(k, 0.0) + v
@@ -66,6 +67,7 @@ def test_hopper_files_metrics_and_video(runs, tmp_path):
     for k, v in terms.items():
         assert episode[f"term/{k}"] == pytest.approx(v)
     assert episode["peak_force_bw"] == pytest.approx(max(forces) / (0.667 * 9.81))
+    assert episode["tracking_error"] == pytest.approx(np.sqrt(np.mean(np.square(errors))))
     flights = "".join("g" if c else "a" for c in contact).split("g")
     min_steps = MIN_FLIGHT_TIME / env.unwrapped.dt
     assert episode["hops"] == sum(1 for f in flights if len(f) >= min_steps)
@@ -87,6 +89,7 @@ def test_compare_puts_models_in_one_table_and_figure(runs, tmp_path, capsys):
     assert is_png(out / "comparison.png") and is_png(out / "impedance_profile.png")
     printed = capsys.readouterr().out
     assert "Hopper-VariableGain-v0_1" in printed and "Hopper-FixedGain-v0_1" in printed
+    assert "nan" not in printed.lower()  # a metric no episode has (a landing ratio without landings) reads "–"
 
 
 def test_arm_metrics_force_figure_and_vecnormalize(runs, tmp_path):

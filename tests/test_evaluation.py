@@ -82,6 +82,24 @@ def test_command_chatter_against_a_hand_computation():
     assert command_chatter(torque) == {"gain_chatter": 0.0, "target_chatter": 0.0}
 
 
+def test_tracking_error_against_a_hand_computation_and_nan_under_torque_control():
+    from sb3_vic.evaluation import tracking_error
+
+    infos = [{"kp": np.array([2.0, 2.0]), "q_des": np.array([0.3, 0.0]), "q": np.array([0.0, 0.0])},
+             {"kp": np.array([2.0, 2.0]), "q_des": np.array([0.0, 0.4]), "q": np.array([0.0, 0.0])}]
+    assert tracking_error(infos) == pytest.approx(np.sqrt((0.09 + 0.16) / 4))  # errors 0.3, 0, 0, 0.4 rad
+    torque = [{**info, "kp": np.zeros(2)} for info in infos]
+    assert np.isnan(tracking_error(torque))
+
+
+def test_summary_ignores_nans_and_keeps_nan_where_every_episode_has_one(recwarn):
+    from sb3_vic.evaluation import summary
+
+    means = summary([{"hops": 2.0, "landing_ratio": np.nan}, {"hops": 4.0, "landing_ratio": np.nan},
+                     {"hops": np.nan, "landing_ratio": np.nan}])
+    assert means["hops"] == 3.0 and np.isnan(means["landing_ratio"]) and not recwarn.list
+
+
 def test_optional_smoothness_terms_penalise_command_changes_and_refuse_negative_weights():
     import gymnasium as gym
 
