@@ -156,6 +156,13 @@ def load_trials(sweep_dir: Path) -> dict[str, list[dict]]:
     return dict(arms)
 
 
+def arm_curves(trials: list[dict]) -> tuple[np.ndarray, np.ndarray]:
+    """An arm's evaluation steps ``(evaluations,)`` and its trials' curves ``(trials, evaluations)``, cut to
+    the shortest trial's."""
+    length = min(len(t["curve"]) for t in trials)
+    return trials[0]["timesteps"][:length], np.array([t["curve"][:length] for t in trials])
+
+
 def final_scores(arms: dict[str, list[dict]]) -> dict[str, np.ndarray]:
     """Each arm's final scores, shape ``(trials,)``."""
     return {arm: np.array([t["final"] for t in trials]) for arm, trials in arms.items()}
@@ -173,8 +180,7 @@ def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
              if name not in NOT_ROBOT_METRICS and not name.startswith("term/")]
     rows = []
     for arm, trials in arms.items():
-        length = min(len(t["curve"]) for t in trials)
-        rise, rise_fraction = late_rise(np.array([t["curve"][:length] for t in trials]))
+        rise, rise_fraction = late_rise(arm_curves(trials)[1])
         measured = [t["final_metrics"]["solved"] for t in trials if "final_metrics" in t]
         medians = {}
         for name in names:
@@ -307,9 +313,7 @@ def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
 
     fig, ax = plt.subplots(figsize=(7.0, 4.0))
     for arm, label in zip(names, ticks):
-        length = min(len(t["curve"]) for t in arms[arm])
-        curves = np.array([t["curve"][:length] for t in arms[arm]])
-        steps = arms[arm][0]["timesteps"][:length]
+        steps, curves = arm_curves(arms[arm])
         bands = curve_band(curves)
         ax.plot(steps, curves.mean(axis=0), label=label.replace("\n", " "))
         ax.fill_between(steps, bands[0], bands[1], alpha=0.2)
