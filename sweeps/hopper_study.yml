@@ -21,6 +21,10 @@
 #   seeds 0-4 Kp 10 is flat (222 against 218, +1.7 %) and variable gain is not (166 against 147, +13 %).
 # - Because variable gain was still rising, sweeps/hopper_study_300k.yml (variable gain and Kp 10, seeds 0-2,
 #   300k steps) runs after this study, and the verdict says whether twice the budget changes the ordering.
+# Order changed on 2026-12-18 at 60 trials, with the authors' height reward's torque seeds 0-1 running and
+# no new_max trial finished: its Kp 5 and variable-gain trials alternate seed by seed and run before its
+# torque seeds 2-4, so that a study cut short still compares the two PD arms under that reward. The
+# trials are the same 75.
 out: sweeps/results/hopper_study
 algo: td3
 conf_file: sweeps/hopper_study_zoo.yml
@@ -48,9 +52,35 @@ arms:
   - env: sb3_vic/Hopper-FixedGain-v0
     env_kwargs: {kp: 10.0}
     seeds: [5, 6, 7, 8, 9]
-  - env: sb3_vic/Hopper-Torque-v0
-    env_kwargs: {height_reward: new_max}
   - env: sb3_vic/Hopper-FixedGain-v0
     env_kwargs: {kp: 5.0, height_reward: new_max}
+    seeds: [0]
   - env: sb3_vic/Hopper-VariableGain-v0
+    env_kwargs: {height_reward: new_max}
+    seeds: [0]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    env_kwargs: {kp: 5.0, height_reward: new_max}
+    seeds: [1]
+  - env: sb3_vic/Hopper-VariableGain-v0
+    env_kwargs: {height_reward: new_max}
+    seeds: [1]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    env_kwargs: {kp: 5.0, height_reward: new_max}
+    seeds: [2]
+  - env: sb3_vic/Hopper-VariableGain-v0
+    env_kwargs: {height_reward: new_max}
+    seeds: [2]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    env_kwargs: {kp: 5.0, height_reward: new_max}
+    seeds: [3]
+  - env: sb3_vic/Hopper-VariableGain-v0
+    env_kwargs: {height_reward: new_max}
+    seeds: [3]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    env_kwargs: {kp: 5.0, height_reward: new_max}
+    seeds: [4]
+  - env: sb3_vic/Hopper-VariableGain-v0
+    env_kwargs: {height_reward: new_max}
+    seeds: [4]
+  - env: sb3_vic/Hopper-Torque-v0
     env_kwargs: {height_reward: new_max}
