@@ -57,13 +57,61 @@ arms:
   - 7
   - 8
   - 9
-- env: sb3_vic/Hopper-Torque-v0
-  env_kwargs:
-    height_reward: new_max
 - env: sb3_vic/Hopper-FixedGain-v0
   env_kwargs:
     kp: 5.0
     height_reward: new_max
+  seeds:
+  - 0
 - env: sb3_vic/Hopper-VariableGain-v0
+  env_kwargs:
+    height_reward: new_max
+  seeds:
+  - 0
+- env: sb3_vic/Hopper-FixedGain-v0
+  env_kwargs:
+    kp: 5.0
+    height_reward: new_max
+  seeds:
+  - 1
+- env: sb3_vic/Hopper-VariableGain-v0
+  env_kwargs:
+    height_reward: new_max
+  seeds:
+  - 1
+- env: sb3_vic/Hopper-FixedGain-v0
+  env_kwargs:
+    kp: 5.0
+    height_reward: new_max
+  seeds:
+  - 2
+- env: sb3_vic/Hopper-VariableGain-v0
+  env_kwargs:
+    height_reward: new_max
+  seeds:
+  - 2
+- env: sb3_vic/Hopper-FixedGain-v0
+  env_kwargs:
+    kp: 5.0
+    height_reward: new_max
+  seeds:
+  - 3
+- env: sb3_vic/Hopper-VariableGain-v0
+  env_kwargs:
+    height_reward: new_max
+  seeds:
+  - 3
+- env: sb3_vic/Hopper-FixedGain-v0
+  env_kwargs:
+    kp: 5.0
+    height_reward: new_max
+  seeds:
+  - 4
+- env: sb3_vic/Hopper-VariableGain-v0
+  env_kwargs:
+    height_reward: new_max
+  seeds:
+  - 4
+- env: sb3_vic/Hopper-Torque-v0
   env_kwargs:
     height_reward: new_max
