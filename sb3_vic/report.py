@@ -55,6 +55,9 @@ PAIR_RESAMPLES = 500
 NOT_ROBOT_METRICS = ("return", "solved")
 #: evaluations in each of the two windows that :func:`late_rise` compares
 PLATEAU_WINDOW = 3
+#: :func:`late_rise` gives no fraction where the earlier window's mean is under this share of the mean
+#: curve's largest magnitude
+FRACTION_FLOOR = 0.1
 
 
 def _rliable():
@@ -132,13 +135,16 @@ def improvement_probabilities(finals: dict[str, np.ndarray], seed: int = 0) -> l
 def late_rise(curves: np.ndarray, window: int = PLATEAU_WINDOW) -> tuple[float | None, float | None]:
     """How much the mean of ``curves`` ``(trials, evaluations)`` still rises at its end: the mean of the last
     ``window`` evaluations minus that of the ``window`` before, in score points and as a fraction of the
-    earlier window's magnitude (None where it is 0). Both None with fewer than ``2 * window`` evaluations.
-    A small fraction says the curve has flattened (the hopper study's rule: under 5 %)."""
+    earlier window's magnitude. The fraction is None where that magnitude is under
+    :data:`FRACTION_FLOOR` of the mean curve's largest (a fraction of a near-zero score says nothing). Both
+    None with fewer than ``2 * window`` evaluations. A small fraction says the curve has flattened (the
+    hopper study's rule: under 5 %)."""
     mean = np.asarray(curves, dtype=float).mean(axis=0)
     if len(mean) < 2 * window:
         return None, None
     before, last = mean[-2 * window:-window].mean(), mean[-window:].mean()
-    return float(last - before), float((last - before) / abs(before)) if before else None
+    meaningful = abs(before) > 0 and abs(before) >= FRACTION_FLOOR * np.abs(mean).max()
+    return float(last - before), float((last - before) / abs(before)) if meaningful else None
 
 
 def load_trials(sweep_dir: Path) -> dict[str, list[dict]]:

@@ -274,6 +274,15 @@ def test_late_rise_compares_the_mean_curves_last_evaluations_with_those_before()
     assert late_rise(np.zeros((2, 6))) == (0.0, None)  # no fraction of a zero score
 
 
+def test_late_rise_gives_no_fraction_of_a_score_near_zero():
+    # an arm that never learns: -40 at first, then about 0; a fraction of -0.5 would read as -300 %
+    curve = np.array([[-40.0, -20.0, -10.0, -0.5, -0.5, -0.5, 1.0, 1.0, 1.0]])
+    rise, fraction = late_rise(curve)
+    assert rise == pytest.approx(1.5) and fraction is None
+    # the same rise from a score that is a real share of the curve's scale keeps its fraction
+    assert late_rise(curve - 10.0)[1] == pytest.approx(1.5 / 10.5)
+
+
 def test_statistics_helpers():
     assert iqm(np.array([1.0, 2.0, 3.0, 100.0, 4.0, 5.0, 6.0, 7.0])) == pytest.approx(4.5)  # mean of 3, 4, 5, 6
     low, high = bootstrap_ci(np.arange(20.0), np.mean)
