@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import importlib.util
+
 from sb3_contrib import TQC, CrossQ
 from stable_baselines3 import DDPG, SAC, TD3
 from stable_baselines3.common.base_class import BaseAlgorithm
@@ -32,3 +34,18 @@ def default_algo(env_id: str) -> tuple[str, str]:
     """The recommended learner of ``env_id``'s robot and the reason, e.g. ``("td3", "the default for Hopper")``."""
     task = variant_of(env_id)[0]
     return robot_class(env_id).default_algo, f"the default for {task}"
+
+
+def sbx_installed() -> bool:
+    """Whether SBX (and so JAX) can be imported."""
+    return importlib.util.find_spec("sbx") is not None
+
+
+def default_backend(env_id: str) -> tuple[str, str]:
+    """The backend for ``env_id`` when none is given, and why: the robot's ``default_backend``, or SB3 with
+    the command that installs SBX when the robot's is SBX and SBX is not installed."""
+    task, backend = variant_of(env_id)[0], robot_class(env_id).default_backend
+    if backend == "sbx" and not sbx_installed():
+        return "sb3", (f"the default for {task} is sbx (JAX, about 2x faster here), which is not installed; "
+                       'pip install "sb3_vic[sbx]" to use it')
+    return backend, f"the default for {task}"

@@ -21,9 +21,9 @@ import gymnasium as gym
 import torch
 
 from sb3_vic import runs
-from sb3_vic.algos import BACKENDS, default_algo
+from sb3_vic.algos import BACKENDS, default_algo, default_backend
 from sb3_vic.config import ALGOS, ConfigError, parse_key_values
-from sb3_vic.registration import resolve_env_id
+from sb3_vic.registration import resolve_env_id, robot_class
 from sb3_vic.training import TrainOptions, algo_kwargs, load_resumable, run_config, train
 
 
@@ -45,24 +45,37 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--num-threads", type=int, default=1, help="torch threads (-1: torch's default)")
     parser.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     parser.add_argument("--device", default="auto")
-    parser.add_argument("--backend", default="sb3", help=f"one of {', '.join(BACKENDS)}: sb3 (PyTorch, default) or "
-                                                         "sbx (JAX: about 1.6x faster here)")
+    parser.add_argument("--backend", help=f"one of {', '.join(BACKENDS)}: sb3 (PyTorch) or sbx (JAX: about 1.6-2x "
+                                          "faster here); default: the task's (sbx for the arm where installed)")
     return parser
 
 
-def resolve_config(args: argparse.Namespace) -> tuple[dict, str | None]:
-    """The run's config from the flags, and why its algorithm was picked when ``--algo`` was left out."""
+def resolve_config(args: argparse.Namespace) -> tuple[dict, list[str]]:
+    """The run's config from the flags, and the lines that say what was picked for the flags left out
+    (learner, backend, and the budget with how long it takes here)."""
     if args.env is None:
         raise ConfigError("--env is required (or --resume RUN_DIR)")
-    algo, reason = args.algo, None
+    env_id = resolve_env_id(args.env)
+    notes = []
+    algo, backend = args.algo, args.backend
     if algo is None:
-        algo, reason = default_algo(resolve_env_id(args.env))
+        algo, reason = default_algo(env_id)
+        notes.append(f"algo: {algo}, {reason}")
+    if backend is None:
+        backend, reason = default_backend(env_id)
+        notes.append(f"backend: {backend}, {reason}")
     overrides = parse_key_values(args.hyperparams, "--hyperparams")
     if args.n_timesteps is not None:
         overrides["n_timesteps"] = args.n_timesteps
-    config = run_config(algo, args.env, args.seed, args.conf_file, overrides,
-                        parse_key_values(args.env_kwargs, "--env-kwargs"), args.backend)
-    return config, reason
+    config = run_config(algo, env_id, args.seed, args.conf_file, overrides,
+                        parse_key_values(args.env_kwargs, "--env-kwargs"), backend)
+    if args.n_timesteps is None:
+        steps = int(config["hyperparams"]["n_timesteps"])
+        minutes = robot_class(env_id).default_run_minutes.get(backend) if args.algo is None and not (
+            args.conf_file or args.hyperparams) else None
+        expected = f"; about {minutes:.0f} minutes on a 2-core CPU" if minutes else ""
+        notes.append(f"budget: {steps} env steps, from {Path(config['conf_file']).name}{expected} (-n to change it)")
+    return config, notes
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -75,9 +88,10 @@ def main(argv: list[str] | None = None) -> None:
     try:
         if args.resume:
             run_dir = Path(args.resume)
-            config, reason = load_resumable(run_dir), "recorded in the run's config.yml"
+            config = load_resumable(run_dir)
+            notes = [f"algo: {config['algo']}, recorded in the run's config.yml"]
         else:
-            config, reason = resolve_config(args)
+            config, notes = resolve_config(args)
         gym.make(config["env_id"], **runs.env_kwargs_of(config)).close()  # fail early on bad env kwargs
         algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
     except (ConfigError, ValueError) as error:
@@ -87,8 +101,8 @@ def main(argv: list[str] | None = None) -> None:
             torch.device(args.device)  # ... and on a device torch does not know
         except RuntimeError as error:
             sys.exit(f"sb3_vic.train: error: --device {args.device}: {error}")
-    if reason:
-        print(f"algo: {config['algo']}, {reason}", flush=True)
+    for note in notes:
+        print(note, flush=True)
     if args.num_threads > 0:
         torch.set_num_threads(args.num_threads)
     options = TrainOptions(args.eval_freq, args.eval_episodes, args.checkpoint_freq, not args.no_progress, args.device)

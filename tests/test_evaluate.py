@@ -25,7 +25,8 @@ def runs(tmp_path_factory):
            "--env-kwargs", "episode_duration:1.0"])
     train(["--algo", "ddpg", "--env", "sb3_vic/Hopper-FixedGain-v0", "-f", str(root), *TINY,
            "--env-kwargs", "episode_duration:1.0"])
-    train(["--algo", "td3", "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(root), *TINY,
+    train(["--algo", "td3", "--backend", "sb3", "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(root),
+           *TINY,
            "--hyperparams", "normalize:True", "--env-kwargs", "episode_duration:1.0"])
     return {"hopper": root / "td3" / "Hopper-VariableGain-v0_1", "fixed": root / "ddpg" / "Hopper-FixedGain-v0_1",
             "arm": root / "td3" / "KukaCircleHeight-VariableGain-v0_1"}

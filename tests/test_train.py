@@ -14,7 +14,9 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from sb3_vic.policies import MlpPolicy
 from sb3_vic.runs import RunFolderTaken, evaluation_metrics
-from sb3_vic.train import main
+from sb3_vic.algos import sbx_installed
+from sb3_vic.registration import robot_class
+from sb3_vic.train import build_parser, main, resolve_config
 from sb3_vic.training import TrainOptions, run_config, train, with_fast_implementations
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -199,9 +201,33 @@ def test_algo_may_be_left_out_and_the_default_is_recorded_and_announced(tmp_path
     result = run_cli("--env", env_id, *SHORT, "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.2",
                      "-f", str(tmp_path))
     assert result.returncode == 0, result.stderr
-    assert result.stdout.splitlines()[0] == f"algo: {algo}, the default for {task}"
+    backend = robot_class(env_id).default_backend
+    if backend == "sbx" and not sbx_installed():
+        backend = "sb3"
+    assert result.stdout.splitlines()[:2] == [f"algo: {algo}, the default for {task}",
+                                              f"backend: {backend}, the default for {task}"]
     (run,) = (tmp_path / algo).iterdir()
-    assert yaml.safe_load((run / "config.yml").read_text())["algo"] == algo
+    config = yaml.safe_load((run / "config.yml").read_text())
+    assert (config["algo"], config["backend"]) == (algo, backend)
+
+
+def test_the_default_budget_is_announced_with_the_time_it_takes_here():
+    args = build_parser().parse_args(["--env", "sb3_vic/Hopper-VariableGain-v0"])
+    config, notes = resolve_config(args)
+    steps = int(config["hyperparams"]["n_timesteps"])
+    minutes = robot_class("sb3_vic/Hopper-VariableGain-v0").default_run_minutes["sb3"]
+    assert notes[-1] == f"budget: {steps} env steps, from td3.yml; about {minutes:.0f} minutes on a 2-core CPU " \
+                        "(-n to change it)"
+    args = build_parser().parse_args(["--env", "sb3_vic/Hopper-VariableGain-v0", "-n", "500"])
+    assert not any(note.startswith("budget") for note in resolve_config(args)[1])
+
+
+def test_without_sbx_the_arm_falls_back_to_sb3_and_says_how_to_get_sbx(monkeypatch):
+    from sb3_vic import algos
+
+    monkeypatch.setattr(algos, "sbx_installed", lambda: False)
+    backend, reason = algos.default_backend("sb3_vic/KukaCircleHeight-VariableGain-v0")
+    assert backend == "sb3" and 'pip install "sb3_vic[sbx]"' in reason
 
 
 def test_an_explicit_algo_overrides_the_default_and_resume_keeps_the_recorded_one(tmp_path):
@@ -244,7 +270,7 @@ def test_sample_efficient_learners_train_from_their_zoo_entries(tmp_path, algo):
     from sb3_contrib import TQC, CrossQ
     from stable_baselines3 import SAC
 
-    main(["--algo", algo, "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(tmp_path), *SHORT,
+    main(["--algo", algo, "--backend", "sb3", "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(tmp_path), *SHORT,
           "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.5", "target_map:nominal", "target_span:0.5"])
     run = tmp_path / algo / "KukaCircleHeight-VariableGain-v0_1"
     model = {"sac": SAC, "tqc": TQC, "crossq": CrossQ}[algo].load(run / "final_model.zip")

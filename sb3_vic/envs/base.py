@@ -88,6 +88,12 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         "motor 80 %": {"actuator": {"strength": 0.8}}}
     #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (README, "Train from the command line")
     default_algo: ClassVar[str] = "td3"
+    #: the backend it uses when ``--backend`` is left out: ``"sb3"``, or ``"sbx"`` where SBX is installed
+    #: (without SBX it falls back to SB3 and says so)
+    default_backend: ClassVar[str] = "sb3"
+    #: minutes the default command (default learner and budget) took here, by backend, on one core of a
+    #: 2-core CPU with another training beside it; printed when a run starts with the defaults
+    default_run_minutes: ClassVar[dict[str, float]] = {}
     #: "solved", as ``{metric: (op, threshold)}`` with op ``"<"``, ``"<="``, ``">"`` or ``">="``: all must hold
     solved_criteria: ClassVar[dict[str, tuple[str, float]]]
     #: camera for ``rgb_array``: target (m), distance (m), yaw and pitch (deg)

@@ -23,8 +23,10 @@ sb3_vic/Hopper-VariableGain-v0: *hopper
 
 sb3_vic/Hopper-VariableGain-Tracking-v0: *hopper
 
+# The arm studies' budget (sweeps/arm_study_*.yml): 300k steps, at which variable gain solved KukaCircleHeight in
+# 5 of 5 seeds; at the earlier 100k a run mostly did not.
 sb3_vic/KukaCircle-Torque-v0: &kuka
-  n_timesteps: !!float 1e5
+  n_timesteps: !!float 3e5
   policy: 'MlpPolicy'
   learning_rate: !!float 1e-3
   buffer_size: 200000

@@ -1,8 +1,12 @@
 # rl_zoo3-style hyperparameters for TD3 on the sb3_vic ids (see README, "Learning results").
 # Every hopper id shares one entry, every arm id another; the evidence these values were tuned on is in the README.
 
-sb3_vic/Hopper-Torque-v0: &hopper
-  n_timesteps: !!float 6e4
+# The hopper study's entries (sweeps/hopper_study_zoo.yml, from the equal-budget tuning sweeps/tuning/hopper/tuned.yml)
+# at the study's 150k steps, where variable gain solved 9 of 10 seeds and every fixed gain of 3 or more 10 of 10
+# (docs/REPRODUCTION.md); at the earlier 60k default, about the median first-solved step, a third of the runs
+# did not hop.
+sb3_vic/Hopper-VariableGain-v0: &hopper
+  n_timesteps: !!float 1.5e5
   policy: 'MlpPolicy'
   learning_rate: !!float 1e-3
   buffer_size: 200000
@@ -15,13 +19,25 @@ sb3_vic/Hopper-Torque-v0: &hopper
   noise_std: 0.3
   policy_kwargs: "dict(net_arch=[64, 64])"
 
-sb3_vic/Hopper-FixedGain-v0: *hopper
-
-sb3_vic/Hopper-FixedGain-Tracking-v0: *hopper
-
-sb3_vic/Hopper-VariableGain-v0: *hopper
-
 sb3_vic/Hopper-VariableGain-Tracking-v0: *hopper
+
+sb3_vic/Hopper-FixedGain-v0: &hopper_tuned
+  n_timesteps: !!float 1.5e5
+  policy: 'MlpPolicy'
+  learning_rate: 0.0018571470500322541
+  buffer_size: 200000
+  learning_starts: 5000
+  batch_size: 256
+  gamma: 0.98
+  train_freq: 4
+  gradient_steps: -1
+  noise_type: 'normal'
+  noise_std: 0.3115579679011618
+  policy_kwargs: "dict(net_arch=[128, 128])"
+
+sb3_vic/Hopper-FixedGain-Tracking-v0: *hopper_tuned
+
+sb3_vic/Hopper-Torque-v0: *hopper_tuned
 
 sb3_vic/KukaCircle-Torque-v0: &kuka
   n_timesteps: !!float 1e5
