@@ -63,7 +63,8 @@ def run_one(env_id: str, seed: int) -> None:
 
 
 def write_table() -> None:
-    lines = ["| env id | seed | training (min) | solved, best_model (of 5 episodes) | solved, final_model | return (best) |",
+    lines = ["| env id | seed | training (min) | solved, best_model (of 5 episodes) | solved, final_model "
+             "| return (best) |",
              "|---|---|---|---|---|---|"]
     summary = []
     for env_id in ENV_IDS:

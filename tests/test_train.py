@@ -12,10 +12,10 @@ import yaml
 from stable_baselines3 import DDPG, TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from sb3_vic.policies import MlpPolicy
-from sb3_vic.runs import RunFolderTaken, evaluation_metrics
 from sb3_vic.algos import sbx_installed
+from sb3_vic.policies import MlpPolicy
 from sb3_vic.registration import robot_class
+from sb3_vic.runs import RunFolderTaken, evaluation_metrics
 from sb3_vic.train import build_parser, main, resolve_config
 from sb3_vic.training import TrainOptions, run_config, train, with_fast_implementations
 
@@ -270,8 +270,8 @@ def test_sample_efficient_learners_train_from_their_zoo_entries(tmp_path, algo):
     from sb3_contrib import TQC, CrossQ
     from stable_baselines3 import SAC
 
-    main(["--algo", algo, "--backend", "sb3", "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(tmp_path), *SHORT,
-          "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.5", "target_map:nominal", "target_span:0.5"])
+    main(["--algo", algo, "--backend", "sb3", "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(tmp_path),
+          *SHORT, "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.5", "target_map:nominal", "target_span:0.5"])
     run = tmp_path / algo / "KukaCircleHeight-VariableGain-v0_1"
     model = {"sac": SAC, "tqc": TQC, "crossq": CrossQ}[algo].load(run / "final_model.zip")
     assert model.num_timesteps == 400 and yaml.safe_load((run / "config.yml").read_text())["algo"] == algo
