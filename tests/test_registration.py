@@ -15,6 +15,7 @@ from gymnasium.utils.env_checker import check_env as gymnasium_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import sb3_vic
+from sb3_vic.envs import HopperEnv
 from sb3_vic.wrappers import FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
 
 HOPPER_IDS = {
@@ -40,7 +41,8 @@ def test_each_id_builds_its_wrappers_and_passes_the_checkers(env_id):
     assert env.observation_space.shape == (6,)
     outer = env.env.env  # inside gym.make's OrderEnforcing and PassiveEnvChecker
     assert isinstance(outer, TrajectoryTrackingReward if tracking else control)
-    assert isinstance(outer.env, control) if tracking else True
+    parametrisation = outer.env if tracking else outer
+    assert type(parametrisation) is control and isinstance(parametrisation.env, HopperEnv)
     sb3_check_env(env, warn=True)
     gymnasium_check_env(gym.make(env_id).env.env, skip_render_check=True)
 
@@ -87,9 +89,19 @@ def test_an_env_dropped_without_close_frees_its_physics_server():
     del env
     gc.collect()
     assert not p.isConnected(client)
-    closed = gym.make("sb3_vic/Hopper-Torque-v0")
-    closed.close()
-    del closed  # closing twice (close, then garbage collection) is fine
+
+
+
+def test_closing_twice_and_exiting_without_close_print_nothing():
+    """close() then garbage collection, and a script that ends without close() (at interpreter exit
+    pybullet's module may be torn down before the env): no traceback on stderr."""
+    code = ("import gc, gymnasium as gym\n"
+            "closed = gym.make('sb3_vic:sb3_vic/Hopper-Torque-v0'); closed.close(); del closed; gc.collect()\n"
+            "kept = gym.make('sb3_vic/KukaCircle-Torque-v0'); kept.reset(seed=0)\n"
+            "print('done')\n")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0 and result.stdout.strip().endswith("done")
+    assert "Traceback" not in result.stderr and "Exception ignored" not in result.stderr, result.stderr
 
 
 @pytest.mark.parametrize("copy_of", [lambda env: copy.copy(env.unwrapped), copy.deepcopy, pickle.dumps])

@@ -349,7 +349,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         # exit the module may already be torn down; the server then goes with the process.
         try:
             self.close()
-        except (AttributeError, TypeError, p.error):
+        except Exception:  # noqa: BLE001 (at exit ``p`` may be None, so even ``p.error`` cannot be named)
             pass
 
 
