@@ -3,7 +3,7 @@
 import pytest
 import yaml
 
-from sb3_vic.config import ConfigError
+from sb3_vic.config import ConfigError, packaged_entry, parse_value
 from sb3_vic.training import run_config
 from sb3_vic.tune import load_tune_config, main, run_tuning
 
@@ -18,7 +18,7 @@ arms:
   - env: sb3_vic/Hopper-FixedGain-v0
 search:
   learning_rate: {{loguniform: [1.0e-4, 3.0e-3]}}
-  net_arch: {{choice: [[16, 16], [64, 64]]}}
+  net_arch: {{choice: [[16, 16], [64, 64], [128, 128]]}}
   learning_starts: {{choice: [100, 5000]}}
 """
 
@@ -49,30 +49,47 @@ def test_a_bad_search_is_refused_in_one_line_before_ray_starts(tmp_path, capsys,
     assert not (tmp_path / "out").exists()  # nothing started
 
 
-def test_tuning_writes_zoo_entries_that_train_reads_resumes_and_refuses_a_changed_search(tmp_path):
+def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_and_refuses_a_changed_search(
+        tmp_path, capsys):
     out = tmp_path / "out"
-    tuning = load_tune_config(write(tmp_path, CONFIG.format(out=out)))
-    tuned_path = run_tuning(tuning, workers=2)
+    two_arms = CONFIG.format(out=out).replace("  - env: sb3_vic/Hopper-FixedGain-v0",
+                                              "  - env: sb3_vic/Hopper-FixedGain-v0\n  - env: sb3_vic/Hopper-VariableGain-v0")
+    path = write(tmp_path, two_arms)
+    main([str(path), "--workers", "2"])  # the command line
+    tuned_path = out / "tuned.yml"
+    assert capsys.readouterr().out.strip().endswith(f"wrote {tuned_path}; the evidence is {out / 'tuning.md'}")
     tuned = yaml.safe_load(tuned_path.read_text())
-    entry = tuned["sb3_vic/Hopper-FixedGain-v0"]
     record = yaml.safe_load((out / "tuning.yml").read_text())
-    trials = record["results"]["Hopper-FixedGain-v0"]
-    assert len(trials) == 2 and all(t["env_steps"] in (200, 400) for t in trials)
-    best = trials[0]
-    assert best["env_steps"] == 400 and entry["learning_rate"] == best["params"]["learning_rate"]
-    assert entry["policy_kwargs"] == f"dict(net_arch={best['params']['net_arch']})"
-    assert entry["learning_starts"] == best["params"]["learning_starts"]
-    assert entry["n_timesteps"] == 60000  # the packaged budget; only the searched values change
-    for t in trials:  # every trial is an ordinary run folder with its evaluations
-        assert (out / "Hopper-FixedGain-v0" / t["trial"] / "evaluations.npz").is_file()
+    for env_id in ("sb3_vic/Hopper-FixedGain-v0", "sb3_vic/Hopper-VariableGain-v0"):
+        name, entry, packaged_values = env_id.split("/")[1], tuned[env_id], packaged_entry("td3", env_id)
+        trials = record["results"][name]
+        # the equal budget: each arm gets the same number of trials, none past n_timesteps
+        assert len(trials) == 2 and all(t["env_steps"] in (200, 400) for t in trials)
+        finished = [t for t in trials if t["env_steps"] == 400]
+        best = max(finished, key=lambda t: t["score"])
+        assert trials[0]["trial"] == best["trial"]  # best first: the top score
+        assert entry["learning_rate"] == best["params"]["learning_rate"]
+        assert entry["policy_kwargs"] == f"dict(net_arch={best['params']['net_arch']})"
+        assert entry["learning_starts"] == best["params"]["learning_starts"]
+        # only the searched values change: the rest is the packaged entry, read now
+        unsearched = {k: v for k, v in packaged_values.items() if k not in ("learning_rate", "policy_kwargs",
+                                                                             "learning_starts")}
+        assert {k: entry[k] for k in unsearched} == unsearched
+        for t in trials:  # every trial is an ordinary run folder with its evaluations
+            assert (out / name / t["trial"] / "evaluations.npz").is_file()
+        (packaged,) = [t for t in trials if t["packaged"]]  # the search starts from the packaged entry's values
+        net_arch = parse_value(packaged_values["policy_kwargs"])["net_arch"]
+        assert packaged["params"] == {"learning_rate": packaged_values["learning_rate"], "net_arch": str(net_arch),
+                                      "learning_starts": packaged_values["learning_starts"]}
     assert "| env steps | last score |" in (out / "tuning.md").read_text()
-    (packaged,) = [t for t in trials if t["packaged"]]  # the search starts from the packaged entry's values
-    assert packaged["params"] == {"learning_rate": 1e-3, "net_arch": "[64, 64]", "learning_starts": 5000}
     assert "(packaged)" in (out / "tuning.md").read_text()
     config = run_config("td3", "sb3_vic/Hopper-FixedGain-v0", 0, tuned_path)  # what sb3_vic.train --conf-file reads
-    assert config["hyperparams"]["learning_rate"] == best["params"]["learning_rate"]
+    assert config["hyperparams"]["learning_rate"] == tuned["sb3_vic/Hopper-FixedGain-v0"]["learning_rate"]
 
-    assert run_tuning(tuning) == tuned_path  # resume: the arm is tuned, nothing runs
-    changed = load_tune_config(write(tmp_path, CONFIG.format(out=out).replace("trials: 2", "trials: 3")))
+    before = {f: f.stat().st_mtime_ns for f in out.rglob("*")}
+    tuning = load_tune_config(path)
+    assert run_tuning(tuning) == tuned_path  # resume: both arms are tuned, nothing runs
+    assert {f: f.stat().st_mtime_ns for f in out.rglob("*")} == before  # no new trial, nothing rewritten
+    changed = load_tune_config(write(tmp_path, two_arms.replace("trials: 2", "trials: 3")))
     with pytest.raises(ConfigError, match="holds a tuning with another search"):
         run_tuning(changed)
