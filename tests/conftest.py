@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 import torch
 
+from sb3_vic.envs import HopperEnv
+
 # One torch thread, as sb3_vic.train uses: on 2 cores with other work beside it, torch's default of one
 # thread per core made a 1500-step TD3 run take 65 s instead of 12.
 torch.set_num_threads(1)
-
-from sb3_vic.envs import HopperEnv
 
 
 @pytest.fixture

@@ -64,16 +64,19 @@ def test_a_node_that_dies_mid_sweep_loses_only_its_running_trial_which_is_retrie
     sweep = sweep_config(tmp_path, [0, 1])
     removed, sweep_over = threading.Event(), threading.Event()
 
-    def remove_the_second_node_once_both_trials_run():
-        """Both of the cluster's CPUs taken: one trial runs on each node (the cluster has its nodes before the
-        sweep starts; Ray leaves a resource with nothing free out of ``available_resources``)."""
+    def remove_the_second_node_once_a_trial_runs_on_it():
+        """A trial holds the second node's one CPU: Ray's per-node resource state, not a timing guess (the head's
+        trial may finish before the second node's starts)."""
+        from ray._private.state import available_resources_per_node
+
         while not (removed.is_set() or sweep_over.is_set()):
-            if ray.is_initialized() and ray.available_resources().get("CPU", 0.0) == 0.0:
+            free = available_resources_per_node().get(worker.node_id) if ray.is_initialized() else None
+            if free is not None and free.get("CPU", 0.0) == 0.0:  # a resource with nothing free is left out
                 head.remove_node(worker)
                 removed.set()
-            time.sleep(0.1)
+            time.sleep(0.05)
 
-    killer = threading.Thread(target=remove_the_second_node_once_both_trials_run)
+    killer = threading.Thread(target=remove_the_second_node_once_a_trial_runs_on_it)
     killer.start()
     try:
         counts = run_sweep(sweep, address=head.address)

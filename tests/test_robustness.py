@@ -1,5 +1,7 @@
 """Bad input, configs that try to run code, divergence, interruption and determinism."""
 
+import os
+import re
 import signal
 import subprocess
 import sys
@@ -62,12 +64,16 @@ def test_bad_commands_raise_value_error(command, match):
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the display check is for Linux")
-def test_gui_without_a_display_is_a_value_error_not_an_exit(monkeypatch):
-    """pybullet's GUI on a headless Linux machine printed "cannot connect to X server" and ended the process."""
-    monkeypatch.delenv("DISPLAY", raising=False)
-    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    with pytest.raises(ValueError, match="needs a display.*render_mode='rgb_array'"):
-        gym.make("sb3_vic/Hopper-Torque-v0", render_mode="human")
+def test_gui_without_a_display_is_a_value_error_not_an_exit():
+    """pybullet's GUI on a headless Linux machine printed "cannot connect to X server" and ended the process.
+    sb3_vic reads the display at import, so the check runs in a process started without one."""
+    code = ("import gymnasium as gym\n"
+            "try:\n    gym.make('sb3_vic:sb3_vic/Hopper-Torque-v0', render_mode='human')\n"
+            "except ValueError as error:\n    print(error)\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert re.search("needs a display.*render_mode='rgb_array'", result.stdout), result.stdout
 
 
 @pytest.mark.parametrize("env_class", [HopperEnv, KukaCircleEnv])
@@ -165,6 +171,15 @@ def test_divergence_truncates_with_a_flag_and_training_goes_on(tmp_path):
 
 
 # --- interruption ------------------------------------------------------------------------------
+def wait_until(condition, proc: subprocess.Popen) -> None:
+    """Return once ``condition()`` holds (a file the run writes); fail with the run's stderr if it exits first.
+    No deadline: on a loaded machine the run is slower, not wrong (pytest's own timeout, if any, ends a hang)."""
+    while not condition():
+        if proc.poll() is not None:
+            pytest.fail(f"the run exited ({proc.returncode}) before the awaited file appeared: {proc.stderr.read()}")
+        time.sleep(0.05)
+
+
 @pytest.mark.parametrize("signum, normalize", [(signal.SIGINT, False), (signal.SIGTERM, True)])
 def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normalize):
     proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env",
@@ -173,14 +188,10 @@ def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normal
                              *FAST[-2:]],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     run = tmp_path / "td3" / "Hopper-VariableGain-v0_1"
-    deadline = time.time() + 120
-    while time.time() < deadline:  # wait until training has logged a few hundred steps
-        csv = run / "progress.csv"
-        if csv.exists() and len(csv.read_text().splitlines()) > 8:
-            break
-        time.sleep(0.2)
+    csv = run / "progress.csv"  # training has logged a few hundred steps
+    wait_until(lambda: csv.exists() and len(csv.read_text().splitlines()) > 8, proc)
     proc.send_signal(signum)
-    _, err = proc.communicate(timeout=120)
+    _, err = proc.communicate()
     assert proc.returncode != 0 and "Traceback" not in err
     assert f"continue with: python -m sb3_vic.train --resume {run}" in err
     checkpoint = latest_checkpoint(run)
@@ -220,14 +231,12 @@ def test_a_killed_run_resumes_from_its_latest_periodic_checkpoint(tmp_path):
                              "--env-kwargs", "episode_duration:0.2"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     run = tmp_path / "td3" / "Hopper-VariableGain-v0_1"
-    deadline = time.time() + 120
-    while time.time() < deadline and not checkpoints(run):
-        time.sleep(0.05)
+    wait_until(lambda: checkpoints(run), proc)
     proc.kill()
-    proc.communicate(timeout=60)
+    proc.communicate()
     assert proc.returncode == -signal.SIGKILL and not (run / "final_model.zip").exists()
     (steps, folder), = checkpoints(run)
-    assert steps in (500, 1000)
+    assert steps in (500, 1000)  # the periodic ones before the end (however far the run got before the kill)
     saved = TD3.load(folder / "model.zip")
     assert saved.num_timesteps == steps
 

@@ -67,7 +67,8 @@ def test_runs_started_at_once_get_a_folder_each(tmp_path):
                *SHORT, "--eval-freq", "-1"]
     runs = [subprocess.Popen([*command, "--seed", str(seed)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              text=True) for seed in (1, 2)]
-    assert all(run.wait(timeout=120) == 0 for run in runs), [run.stderr.read() for run in runs]
+    outcomes = [run.communicate() for run in runs]  # waits for both to exit, however loaded the machine
+    assert all(run.returncode == 0 for run in runs), [err for _, err in outcomes]
     folders = sorted((tmp_path / "td3").iterdir())
     assert [f.name for f in folders] == ["Hopper-Torque-v0_1", "Hopper-Torque-v0_2"]
     assert sorted(yaml.safe_load((f / "config.yml").read_text())["seed"] for f in folders) == [1, 2]

@@ -52,8 +52,8 @@ def test_a_bad_search_is_refused_in_one_line_before_ray_starts(tmp_path, capsys,
 def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_and_refuses_a_changed_search(
         tmp_path, capsys):
     out = tmp_path / "out"
-    two_arms = CONFIG.format(out=out).replace("  - env: sb3_vic/Hopper-FixedGain-v0",
-                                              "  - env: sb3_vic/Hopper-FixedGain-v0\n  - env: sb3_vic/Hopper-VariableGain-v0")
+    first = "  - env: sb3_vic/Hopper-FixedGain-v0"
+    two_arms = CONFIG.format(out=out).replace(first, f"{first}\n  - env: sb3_vic/Hopper-VariableGain-v0")
     path = write(tmp_path, two_arms)
     main([str(path), "--workers", "2"])  # the command line
     tuned_path = out / "tuned.yml"
