@@ -59,7 +59,9 @@ def test_reset_reports_the_contact_of_its_own_state():
             info = env.step({"q_des": np.zeros(2), "kp": np.zeros(2), "kd": np.zeros(2),
                              "tau_ff": rng.uniform(-2.5, 2.5, 2)})[4]
         ended_in_contact += info["in_contact"]
-    assert ended_in_contact >= 5  # the resets after those are the ones that reported a stale contact
+    # the check above means something only after an episode that ended in contact: the reset after it is the one
+    # that reported the stale contact
+    assert ended_in_contact >= 1
     env.close()
 
 

@@ -1,5 +1,7 @@
 """The KUKA circle task: gravity compensation, force sensing, table uncertainty, reward terms."""
 
+import re
+
 import gymnasium as gym
 import numpy as np
 import pybullet as p
@@ -10,6 +12,19 @@ from sb3_vic.envs import KukaCircleEnv
 from sb3_vic.envs.kuka_circle import HOME, KUKA_DAMPING, LWR_JOINT_LIMITS
 from sb3_vic.registration import id_defaults
 from sb3_vic.scripted import DOWN, run_episode
+
+DT = 0.02  # s, the arm's env step (500 Hz physics, decimation 10)
+
+
+def solved(infos):
+    """Whether an episode meets the arm's solved criteria."""
+    return KukaCircleEnv.solved(KukaCircleEnv.episode_metrics(infos, DT))
+
+
+def contact_pay(env, infos, per_step):
+    """``per_step`` times the env steps of ``infos`` in which the tool touched the table."""
+    assert env.dt == DT
+    return per_step * sum(info["in_contact"] for info in infos)
 
 KUKA_IDS = [i for i in __import__("sb3_vic").registered_ids() if "Kuka" in i]
 
@@ -221,16 +236,21 @@ def test_the_ids_pose_the_tuned_reward_and_the_sphere_and_it_ranks_scripted_over
     assert env.reward == "tuned" and env.velocity_in_contact and env.force_sharpness_above == 2.0
     assert env.tool == "sphere" and KukaCircleEnv().tool == "flange"
     assert gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0", tool="flange").unwrapped.tool == "flange"
-    assert env.weights == {"distance": 3.0, "velocity": 3.0, "orientation": 5.0, "contact": 1.0, "force": 4.0,
-                           "link_contact": 5.0, "progress": 2.0}
+    # the weights the class documents ("... the weights distance 3, velocity 3, ...": its docstring, a second source)
+    documented = re.search(r"the weights (distance.*?progress \d+)", " ".join(KukaCircleEnv.__doc__.split())).group(1)
+    for term, weight in re.findall(r"(\w+) (\d+)", documented):
+        assert env.weights[term] == float(weight), term
     assert KukaCircleEnv().reward == "linear"
     linear = gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0", reward="linear").unwrapped
     assert not linear.velocity_in_contact and linear.weights["progress"] == 0.0
-    scripted, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
-    hovering, _ = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, hover_height=0.05)
-    _, random_rewards, _ = rollout(gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0"),
-                                   np.random.default_rng(0).uniform(-1, 1, (250, 14)))
-    assert scripted > hovering + 500 and scripted > random_rewards.sum() + 500
+    scripted, infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0)
+    hovering, hovering_infos = run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", seed=0, hover_height=0.05)
+    _, random_rewards, random_infos = rollout(gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0"),
+                                              np.random.default_rng(0).uniform(-1, 1, (250, 14)))
+    assert solved(infos) and not solved(hovering_infos) and not solved(random_infos)
+    # in contact the tuned shape pays at least its contact bonus (w / 2 a step), which hovering never earns
+    assert scripted > hovering + contact_pay(env, infos, env.weights["contact"] / 2)
+    assert scripted > random_rewards.sum() + contact_pay(env, infos, env.weights["contact"] / 2)
 
 
 def test_force_sharpness_above_prices_pressing_too_hard():
@@ -302,8 +322,11 @@ def test_reward_signs_and_scripted_beats_random_and_hovering():
     for info in infos + random_infos:
         t = info["reward_terms"]
         assert t["contact"] >= 0 and all(t[k] <= 0 for k in t if k != "contact")
-    # random relative targets (the default map) random-walk near the start: about -900, not the range map's -2,900
-    assert scripted > 50 and scripted > hovering + 200 and scripted > random_rewards.sum() + 500
+    assert solved(infos) and not solved(random_infos)
+    # hovering forgoes the linear shape's contact bonus in every step the scripted tool touches the table
+    env = random_env.unwrapped
+    assert scripted > hovering + contact_pay(env, infos, env.weights["contact"])
+    assert scripted > random_rewards.sum() + contact_pay(env, infos, env.weights["contact"])
 
 
 def test_other_link_contact_penalty_fires():

@@ -302,8 +302,9 @@ def test_bootstrap_intervals_repeat_for_the_same_seed_whatever_numpys_global_rng
     assert bootstrap_ci(scores, iqm) == first
     assert np.random.rand() == expected_next
     curves = np.array([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]])
-    np.random.rand(7)
-    assert np.array_equal(curve_band(curves), curve_band(curves))
+    band = curve_band(curves)
+    np.random.rand(7)  # the global RNG moved on: the band is drawn from its own
+    assert np.array_equal(curve_band(curves), band)
 
 
 def test_an_arms_bootstrap_interval_does_not_depend_on_the_other_arms():
