@@ -254,7 +254,7 @@ def export(run_dir: Path, out: Path | None = None, model_name: str = "final_mode
         policy = build_policy(model, env, stats)
         out = out or run_dir / "export"
         out.mkdir(parents=True, exist_ok=True)
-        about = description(config, env, stats is not None)
+        about = {"model": model_name, **description(config, env, stats is not None)}
         inputs = {"obs": torch.zeros(1, robot_observation_width(env), dtype=torch.float32),
                   "q": torch.zeros(1, env.unwrapped.n_joints, dtype=torch.float64),
                   "action_prev": torch.zeros(1, env.action_space.shape[0], dtype=torch.float64)}

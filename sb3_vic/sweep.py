@@ -53,6 +53,7 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+from rich.console import Console
 from rich.live import Live
 from rich.table import Table
 
@@ -313,7 +314,6 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0, "running": 0}
     if not pending:
         return counts
-    start_ray(address, local_cpus)
     # a trial whose worker or node dies is re-run by Ray itself (max_retries), one that raises by the loop below
     remote = ray.remote(num_cpus=cpus_per_trial, max_retries=retries)(run_trial)
     threads = max(int(cpus_per_trial), 1)
@@ -327,12 +327,14 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
         folder = out / "trials" / trial.name
         return 1 + sum(1 for _ in folder.glob("attempt_*")) if folder.exists() else 1
 
-    running = {}
-    for trial in pending:
-        attempt = first_attempt(trial)
-        running[submit(trial, attempt)] = (trial, attempt, 0)
-    try:
-        with Live(_progress(counts, running), refresh_per_second=2, transient=False) as live:
+    running: dict[Any, tuple[Trial, int, int]] = {}
+    console = Console()
+    try:  # from Ray's start on, Ctrl-C says what was kept
+        start_ray(address, local_cpus)
+        for trial in pending:
+            attempt = first_attempt(trial)
+            running[submit(trial, attempt)] = (trial, attempt, 0)
+        with Live(_progress(counts, running), refresh_per_second=2, transient=False, console=console) as live:
             while running:
                 ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
                 for ref in ready:
@@ -351,6 +353,8 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
                         failures.append(record)
                         counts["failed"] += 1
                 live.update(_progress(counts, running))
+        if not console.is_terminal:  # rich leaves the table's last line open when it does not refresh in place
+            console.line()
     except KeyboardInterrupt:
         for ref in running:
             ray.cancel(ref, force=True)

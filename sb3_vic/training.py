@@ -279,8 +279,12 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
                                   callback_after_eval=CallbackList(after_evaluation))
         for callback in after_evaluation:  # a CallbackList's members do not learn their EvalCallback otherwise
             callback.parent = evaluation
-        if checkpoint is not None and (run_dir / "evaluations.npz").exists():
-            _restore_evaluations(evaluation, run_dir / "evaluations.npz", model.num_timesteps)
+        if checkpoint is not None:
+            # evaluations stay at multiples of eval_freq env steps: the callback counts its calls from the
+            # checkpoint, which need not be a multiple of eval_freq
+            evaluation.n_calls = model.num_timesteps // env.num_envs
+            if (run_dir / "evaluations.npz").exists():
+                _restore_evaluations(evaluation, run_dir / "evaluations.npz", model.num_timesteps)
         callbacks.append(evaluation)
     if options.checkpoint_freq > 0:  # after the evaluation: a checkpoint holds the evaluations up to its step
         callbacks.append(PeriodicCheckpoint(run_dir, options.checkpoint_freq))
