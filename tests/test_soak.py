@@ -1,6 +1,7 @@
-"""Soak: 1e6 env steps across every id with random actions, no error, bounded memory.
+"""Soak: random actions across every id, no error, bounded memory.
 
-Run with ``pytest -m benchmark tests/test_soak.py -s`` (about 10 minutes on 2 cores).
+The default suite runs 40k env steps (about 10-20 s) with the same memory bound as the full soak; the full
+1e6 steps run with ``pytest -m benchmark tests/test_soak.py -s`` (about 10 minutes on 2 cores).
 """
 
 import os
@@ -12,7 +13,7 @@ import pytest
 
 import sb3_vic
 
-TOTAL_STEPS = 1_000_000
+#: MB that the process may grow by after warm-up: a leaked PyBullet server alone is about 30 MB
 RSS_GROWTH_LIMIT_MB = 50.0
 
 
@@ -21,10 +22,11 @@ def rss_mb() -> float:
         return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
 
 
-@pytest.mark.benchmark
-def test_one_million_random_steps_across_all_ids():
+def soak(total_steps: int) -> float:
+    """Step every registered id with random actions, ``total_steps`` in all; returns the RSS growth (MB) after
+    the first id's warm-up."""
     ids = sb3_vic.registered_ids()
-    per_id = TOTAL_STEPS // len(ids)
+    per_id = total_steps // len(ids)
     rng = np.random.default_rng(0)
     start, rss_start, rss_after_warmup = time.perf_counter(), rss_mb(), None
     for index, env_id in enumerate(ids):
@@ -43,4 +45,13 @@ def test_one_million_random_steps_across_all_ids():
     print(f"\nsoak: {per_id * len(ids)} steps over {len(ids)} ids in {time.perf_counter() - start:.0f} s; "
           f"RSS {rss_start:.0f} MB at start, {rss_after_warmup:.0f} MB after warm-up, {rss_end:.0f} MB at end "
           f"(growth {growth:+.1f} MB)")
-    assert growth < RSS_GROWTH_LIMIT_MB
+    return growth
+
+
+def test_forty_thousand_random_steps_across_all_ids_stay_within_the_memory_bound():
+    assert soak(40_000) < RSS_GROWTH_LIMIT_MB
+
+
+@pytest.mark.benchmark
+def test_one_million_random_steps_across_all_ids():
+    assert soak(1_000_000) < RSS_GROWTH_LIMIT_MB
