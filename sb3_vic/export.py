@@ -60,8 +60,10 @@ class ImpedancePolicy(nn.Module):
     Args:
         actor: maps a normalised float32 observation batch to actions in ``[-1, 1]``.
         control: the env's parametrisation wrapper, whose map is copied (float64).
-        obs_mean, obs_var: VecNormalize's running statistics, or None for no normalisation.
-        clip_obs, epsilon: VecNormalize's clip and epsilon.
+        obs_mean: VecNormalize's running mean, or None for no normalisation.
+        obs_var: VecNormalize's running variance, or None.
+        clip_obs: VecNormalize's clip.
+        epsilon: VecNormalize's epsilon.
     """
 
     def __init__(self, actor: nn.Module, control: ImpedanceAction, obs_mean: np.ndarray | None = None,

@@ -14,7 +14,7 @@ class MlpPolicy(TD3Policy):
 
     SB3 switches the mode three times per env step (collecting, predicting, training). For a
     TD3 policy of 51 modules the recursion cost about 54 us each time, 5% of a training step
-    with [64, 64] networks on the 2-core CI machine (BENCHMARKS.md). Modules that override
+    with [64, 64] networks on the 2-core CI machine (docs/BENCHMARKS.md). Modules that override
     ``train`` keep SB3's recursion.
     """
 

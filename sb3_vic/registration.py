@@ -179,10 +179,11 @@ def robot_class(id_: str) -> type[ImpedanceEnv]:
 def missing_pieces(env_class: type) -> list[str]:
     """What ``env_class`` lacks of a robot (``ROBOT_PIECES``); empty for a complete one.
 
-    >>> missing_pieces(HopperEnv)
-    []
-    >>> missing_pieces(ImpedanceEnv)[:2]
-    ['joint_names', 'damping_ratio']
+    Examples:
+        >>> missing_pieces(HopperEnv)
+        []
+        >>> missing_pieces(ImpedanceEnv)[:2]
+        ['joint_names', 'damping_ratio']
     """
     if not (isinstance(env_class, type) and issubclass(env_class, ImpedanceEnv)):
         return ["a subclass of sb3_vic.envs.ImpedanceEnv"]

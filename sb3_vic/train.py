@@ -2,7 +2,7 @@
 
 Hyperparameters come from the id's entry in the packaged rl_zoo3-style config
 (``zoo_configs/<algo>.yml``) or from ``--conf-file``. Flags follow rl_zoo3's names; ``--algo``
-defaults to the learner the README recommends for the task. A run folder
+defaults to the learner and backend the task declares (docs/training.md). A run folder
 ``<log-folder>/<algo>/<env>_<n>/`` receives the TensorBoard events, ``config.yml`` (the
 resolved config), ``evaluations.npz`` and ``best_model.zip`` from periodic evaluation, and
 ``final_model.zip`` (plus ``vecnormalize.pkl`` when ``normalize`` is set). Every
@@ -29,7 +29,7 @@ from sb3_vic.training import TrainOptions, algo_kwargs, load_resumable, run_conf
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m sb3_vic.train", description=__doc__.split("\n")[0])
-    parser.add_argument("--algo", help=f"one of {', '.join(ALGOS)} (default: the task's, see the README)")
+    parser.add_argument("--algo", help=f"one of {', '.join(ALGOS)} (default: the task's, see docs/training.md)")
     parser.add_argument("--env", help="an sb3_vic id, e.g. sb3_vic/Hopper-VariableGain-v0")
     parser.add_argument("--resume", metavar="RUN_DIR", help="continue a stopped or killed run from its checkpoint")
     parser.add_argument("--conf-file", help="rl_zoo3-style YAML (default: the packaged zoo_configs/<algo>.yml)")

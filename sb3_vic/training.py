@@ -110,7 +110,7 @@ def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:
 def with_fast_implementations(kwargs: dict[str, Any], algo: str = "td3") -> dict[str, Any]:
     """SB3 constructor ``kwargs`` with two implementations that give the same updates bit for
     bit and are faster on CPU (each about 1.03-1.09x per TD3 training step with [64, 64]
-    networks here; BENCHMARKS.md):
+    networks here; docs/BENCHMARKS.md):
 
     - :class:`sb3_vic.policies.MlpPolicy` for SB3's ``"MlpPolicy"``: a cheaper train/eval switch;
     - PyTorch's multi-tensor ("foreach") Adam, which on CPU otherwise updates one tensor at a

@@ -6,7 +6,7 @@ algo: td3
 n_timesteps: 30000
 eval_freq: 5000
 eval_episodes: 5
-solved_threshold: 100   # a return of 100 or more: repeated hops (see README, "Learning results")
+solved_threshold: 100   # a return of 100 or more: repeated hops (see docs/results.md)
 seeds: [0, 1, 2, 3, 4]
 arms:
   - env: sb3_vic/Hopper-Torque-v0

@@ -3,7 +3,7 @@
 # side by side. SB3's side is sweeps/hopper_study.yml's fixed Kp 5 seeds 0-2: final returns 236.2, 229.4 and
 # 198.2, all solved, 1715-1795 s each as a pair. On the arm SBX trained SAC 2.0x faster with the same
 # outcome (docs/ARM_TASK.md, section 12); on the hopper one of six SBX seeds did not hop within 60k steps
-# in BENCHMARKS.md's time-to-hop runs, so the hopper gets its own check.
+# in docs/BENCHMARKS.md's time-to-hop runs, so the hopper gets its own check.
 # Rule, written before any run: the hopper study's remaining trials move to SBX (in a new out folder, the
 # SB3 trials kept and reported as they are) if all three seeds' finals are solved, their median final return
 # is at least 0.9x SB3's (206) and each trial took at most 0.75x SB3's time (1290 s); otherwise it stays on SB3.

@@ -55,7 +55,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     below and :meth:`episode_metrics` and :meth:`episode_figures`.
 
     Args:
-        q_low, q_high: joint position limits, rad, shape ``(n_joints,)``.
+        q_low: lower joint position limits, rad, shape ``(n_joints,)``.
+        q_high: upper joint position limits, rad, shape ``(n_joints,)``.
         tau_max: torque limit per joint, Nm, scalar or shape ``(n_joints,)``.
         max_joint_velocity: no-load joint speed of the motors, rad/s, or None for no envelope.
         physics_dt: physics time step, s.
@@ -86,7 +87,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     reality_gaps: ClassVar[dict[str, dict[str, Any]]] = {
         "delay 1 step": {"actuator": {"delay": 1}}, "delay 4 steps": {"actuator": {"delay": 4}},
         "motor 80 %": {"actuator": {"strength": 0.8}}}
-    #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (README, "Train from the command line")
+    #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (docs/training.md)
     default_algo: ClassVar[str] = "td3"
     #: the backend it uses when ``--backend`` is left out: ``"sb3"``, or ``"sbx"`` where SBX is installed
     #: (without SBX it falls back to SB3 and says so)
@@ -364,7 +365,8 @@ def impedance_law(
 
     Args:
         held: the command per joint, ``(q_des, kp, kd, tau_ff, tau_max)`` (rad, Nm/rad, Nm s/rad, Nm, Nm).
-        q, dq: joint positions (rad) and velocities (rad/s).
+        q: joint positions, rad.
+        dq: joint velocities, rad/s.
         tau_comp: the robot's own feedforward torque, Nm.
         max_joint_velocity: the motors' no-load speed, rad/s; ``math.inf`` for no envelope.
 

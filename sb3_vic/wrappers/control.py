@@ -214,7 +214,8 @@ class FixedGainPD(PositionTargets):
         kp: stiffness, Nm/rad, scalar or per joint; must be > 0.
         kd: damping, Nm s/rad, scalar or per joint, >= 0; default ``damping_ratio * sqrt(kp)``
             with the robot's ``damping_ratio``.
-        target_map, target_span: see :class:`PositionTargets`.
+        target_map: see :class:`PositionTargets`.
+        target_span: see :class:`PositionTargets`.
         action_filter: the action low-pass's alpha (module docstring).
         observe_filter: append the filter's state to the observation (module docstring).
 
@@ -254,7 +255,8 @@ class VariableGainPD(PositionTargets):
         damping: the ratio ``kd / sqrt(kp)``, >= 0, scalar or per joint; default the robot's
             ``damping_ratio``.
         scale: ``"log"`` (default) or ``"linear"``.
-        target_map, target_span: see :class:`PositionTargets`.
+        target_map: see :class:`PositionTargets`.
+        target_span: see :class:`PositionTargets`.
         action_filter: the action low-pass's alpha (module docstring).
         observe_filter: append the filter's state to the observation (module docstring).
 

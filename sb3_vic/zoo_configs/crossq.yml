@@ -1,4 +1,4 @@
-# rl_zoo3-style hyperparameters for CrossQ (sb3_contrib) on the sb3_vic ids (see README, "Train from the command line").
+# rl_zoo3-style hyperparameters for CrossQ (sb3_contrib) on the sb3_vic ids (see docs/training.md).
 # Every hopper id shares one entry, every arm id another: the networks and learning_starts of the CrossQ run that drew the arm's circle by 40k steps (shared/reference/FACTS.md);
 # sb3_contrib's CrossQ defaults otherwise (policy_delay 3, BatchRenorm critics).
 

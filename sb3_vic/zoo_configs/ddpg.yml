@@ -1,5 +1,5 @@
-# rl_zoo3-style hyperparameters for DDPG on the sb3_vic ids (see README, "Learning results").
-# Every hopper id shares one entry, every arm id another; the evidence these values were tuned on is in the README.
+# rl_zoo3-style hyperparameters for DDPG on the sb3_vic ids (see docs/results.md).
+# Every hopper id shares one entry, every arm id another; the evidence these values were tuned on is in docs/results.md.
 
 sb3_vic/Hopper-Torque-v0: &hopper
   n_timesteps: !!float 6e4

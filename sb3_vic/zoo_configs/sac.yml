@@ -1,4 +1,4 @@
-# rl_zoo3-style hyperparameters for SAC on the sb3_vic ids (see README, "Train from the command line").
+# rl_zoo3-style hyperparameters for SAC on the sb3_vic ids (see docs/training.md).
 # Every hopper id shares one entry, every arm id another: [64, 64] networks as for TD3, so that a step costs about the same; SB3's SAC defaults otherwise.
 
 sb3_vic/Hopper-Torque-v0: &hopper

@@ -1,4 +1,4 @@
-# rl_zoo3-style hyperparameters for TQC (sb3_contrib) on the sb3_vic ids (see README, "Train from the command line").
+# rl_zoo3-style hyperparameters for TQC (sb3_contrib) on the sb3_vic ids (see docs/training.md).
 # Every hopper id shares one entry, every arm id another: [64, 64] networks as for TD3; sb3_contrib's TQC defaults otherwise.
 
 sb3_vic/Hopper-Torque-v0: &hopper

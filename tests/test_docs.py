@@ -1,0 +1,117 @@
+"""The documentation: the site builds with warnings as errors, every link and image of the README and the
+docs resolves, and every code block runs at a tiny budget unless it says why not.
+
+A block that cannot run in a test is followed by ``<!-- not run: REASON -->``. The others run in the site's
+order, in one folder, so that a page may use the run an earlier page made (``logs/td3/...``); training
+commands get a budget of 300 env steps, evaluations and scripted runs one episode.
+"""
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCS = ROOT / "docs"
+LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)\)")
+FENCE = re.compile(r"^\s*```(\w*)\s*$")
+NOT_RUN = re.compile(r"^<!-- not run: (.+) -->$")
+TINY_TRAIN = ("-n 300 --eval-freq 150 --eval-episodes 1 --checkpoint-freq -1 --no-progress "
+              "--hyperparams learning_starts:100 batch_size:32")
+
+
+def pages() -> list[Path]:
+    """The README, then the docs pages in the site's order."""
+    nav = yaml.safe_load((ROOT / "mkdocs.yml").read_text())["nav"]
+
+    def walk(entries):
+        for entry in entries:
+            for value in entry.values():
+                yield from walk(value) if isinstance(value, list) else [DOCS / value]
+
+    return [ROOT / "README.md", *walk(nav)]
+
+
+def code_blocks(path: Path) -> list[tuple[int, str, str, str | None]]:
+    """``(line, language, code, reason not run or None)`` of every fenced block of ``path``."""
+    lines = path.read_text().splitlines()
+    blocks, i = [], 0
+    while i < len(lines):
+        match = FENCE.match(lines[i])
+        if match and match.group(1):
+            end = next(j for j in range(i + 1, len(lines)) if lines[j].strip().startswith("```"))
+            after = next((line.strip() for line in lines[end + 1:end + 4] if line.strip()), "")
+            reason = NOT_RUN.match(after)
+            blocks.append((i + 1, match.group(1), "\n".join(lines[i + 1:end]), reason and reason.group(1)))
+            i = end
+        i += 1
+    return blocks
+
+
+def test_every_page_is_in_the_site_and_the_site_builds_with_warnings_as_errors(tmp_path):
+    pytest.importorskip("mkdocs", reason="mkdocs-material and mkdocstrings are in the dev extras")
+    listed = set(pages()[1:])
+    unlisted = [p.name for p in DOCS.glob("*.md") if p not in listed]
+    assert not unlisted, f"docs pages not in mkdocs.yml's nav: {unlisted}"
+    result = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(tmp_path / "site")],
+                            cwd=ROOT, capture_output=True, text=True, env={**os.environ, "NO_MKDOCS_2_WARNING": "1"})
+    assert result.returncode == 0, result.stderr[-3000:]
+
+
+def test_every_link_and_image_resolves():
+    broken = []
+    for page in pages():
+        for number, line in enumerate(page.read_text().splitlines(), 1):
+            for target in LINK.findall(line):
+                if re.match(r"[a-z]+:", target) or target.startswith("#"):
+                    continue  # a web address or an anchor of the same page (the site build checks those)
+                path = (page.parent / target.split("#")[0]).resolve()
+                if not path.exists():
+                    broken.append(f"{page.relative_to(ROOT)}:{number}: {target}")
+    assert not broken, "broken links or images:\n" + "\n".join(broken)
+
+
+def test_every_block_that_is_not_run_says_why():
+    unmarked = [f"{page.relative_to(ROOT)}:{line}" for page in pages()
+                for line, language, _, reason in code_blocks(page)
+                if language not in ("bash", "python") and reason is None]
+    assert not unmarked, f"blocks in a language the test cannot run, without <!-- not run: REASON -->: {unmarked}"
+
+
+def tiny(language: str, code: str) -> str:
+    """``code`` at a test's budget."""
+    if language == "python":
+        code = re.sub(r"\.learn\(\s*[\d_]+", ".learn(300", code)
+        return re.sub(r"learning_starts=\d+", "learning_starts=100", code)
+    code = re.sub(r"\\\n\s*", " ", code)  # one line per command
+    commands = []
+    for command in code.splitlines():
+        command = command.split("  #")[0].rstrip()
+        if re.search(r"python -m sb3_vic\.train\b", command):
+            command += f" {TINY_TRAIN}"
+        elif re.search(r"python -m rl_zoo3\.train\b", command):
+            command += " -n 300 --eval-freq -1 --hyperparams learning_starts:100"
+        command = re.sub(r"--episodes \d+", "--episodes 1", command)
+        commands.append(command)
+    return "\n".join(commands)
+
+
+RUNNABLE = [(page, line, language, code) for page in pages() for line, language, code, reason in code_blocks(page)
+            if reason is None]
+
+
+def test_the_blocks_run_at_a_tiny_budget_in_the_sites_order(tmp_path):
+    """Each block that runs, as a user following the pages would, in one folder; a failure names its file and line."""
+    for name in ("zoo_configs", "sweeps", "benchmarks"):
+        (tmp_path / name).symlink_to(ROOT / name)
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}", "MPLBACKEND": "Agg"}
+    for page, line, language, code in RUNNABLE:
+        script = tiny(language, code)
+        command = [sys.executable, "-c", script] if language == "python" else ["bash", "-euo", "pipefail", "-c", script]
+        result = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, env=env)
+        assert result.returncode == 0, (f"{page.relative_to(ROOT)}:{line}: the {language} block failed "
+                                        f"({result.returncode}):\n{script}\n{result.stderr[-3000:]}")
