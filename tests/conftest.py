@@ -1,4 +1,5 @@
 import os
+import signal
 
 # Ray on the loopback only, in every test: without it Ray addresses its own nodes by this machine's
 # network IP (ray._private.services.get_node_ip_address), and a cluster bound to 127.0.0.1 is unreachable.
@@ -35,3 +36,10 @@ def rollout(env, actions, seed=0):
         if terminated or truncated:
             break
     return np.array(observations), np.array(rewards), infos
+
+
+def default_sigint() -> None:
+    """``preexec_fn`` of a child process a test sends SIGINT: a background job of a shell starts with SIGINT
+    ignored and its children inherit that (Python then installs no KeyboardInterrupt handler), so the
+    signal would do nothing when the suite itself runs in the background."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

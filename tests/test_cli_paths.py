@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from conftest import default_sigint
 from stable_baselines3 import TD3
 
 from sb3_vic.evaluate import main as evaluate
@@ -151,7 +152,7 @@ arms:
 
 def sweep_cli(config: Path, *flags: str) -> subprocess.Popen:
     return subprocess.Popen([sys.executable, "-m", "sb3_vic.sweep", str(config), *flags], cwd=ROOT, text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=default_sigint)
 
 
 def test_the_sweep_command_line_takes_out_and_workers_and_exits_1_on_a_failed_trial(tmp_path):

@@ -12,7 +12,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 import torch
-from conftest import rollout
+from conftest import default_sigint, rollout
 from stable_baselines3 import TD3
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
@@ -186,7 +186,7 @@ def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normal
                              "sb3_vic/Hopper-VariableGain-v0", "-n", "2000", "-f", str(tmp_path), *FAST[:3],
                              "--hyperparams", "learning_starts:100", "batch_size:32", f"normalize:{normalize}",
                              *FAST[-2:]],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=default_sigint)
     run = tmp_path / "td3" / "Hopper-VariableGain-v0_1"
     csv = run / "progress.csv"  # training has logged a few hundred steps
     wait_until(lambda: csv.exists() and len(csv.read_text().splitlines()) > 8, proc)
