@@ -9,7 +9,7 @@ import_pybullet_quietly()
 
 from sb3_vic.registration import register_envs, registered_ids  # noqa: E402
 
-__version__ = "0.1.0"
+__version__ = "0.2.0.dev0"  # semantic versioning; what changed is in docs/changelog.md
 
 register_envs()
 
