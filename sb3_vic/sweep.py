@@ -1,4 +1,4 @@
-"""Multi-seed studies on Ray: ``python -m sb3_vic.sweep sweeps/hopper_reduced.yml``.
+"""Multi-seed studies on Ray: ``python -m sb3_vic.sweep sweeps/pilots/hopper_reduced.yml``.
 
 A sweep config is YAML::
 
@@ -21,7 +21,7 @@ A sweep config is YAML::
 
 The grid is algo x arms x env kwargs x seeds; each trial is one :func:`sb3_vic.training.train`
 run. Trials start in the order listed (arm by arm, each arm's seeds in turn: list an arm once per seed,
-as ``sweeps/arm_study_height.yml`` does, to run the arms seed by seed), in parallel as Ray tasks, one
+as ``sweeps/paper/arm_study_height.yml`` does, to run the arms seed by seed), in parallel as Ray tasks, one
 CPU (and one torch thread) each by default;
 ``--address`` joins an existing cluster (a ``host:port`` where nothing answers is an error
 within 5 s). Each trial trains in a temporary folder of the node that runs it and sends its run

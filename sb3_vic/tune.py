@@ -1,4 +1,4 @@
-"""Per-arm hyperparameter tuning with an equal budget: ``python -m sb3_vic.tune sweeps/tune_hopper.yml``.
+"""Per-arm hyperparameter tuning with an equal budget: ``python -m sb3_vic.tune sweeps/paper/tune_hopper.yml``.
 
 A tune config is YAML::
 

@@ -64,7 +64,7 @@ def test_every_page_is_in_the_site_and_the_site_builds_with_warnings_as_errors(t
 
 def test_every_link_and_image_resolves():
     broken = []
-    for page in pages():
+    for page in [*pages(), ROOT / "sweeps" / "README.md"]:
         for number, line in enumerate(page.read_text().splitlines(), 1):
             for target in LINK.findall(line):
                 if re.match(r"[a-z]+:", target) or target.startswith("#"):
@@ -80,6 +80,29 @@ def test_every_block_that_is_not_run_says_why():
                 for line, language, _, reason in code_blocks(page)
                 if language not in ("bash", "python") and reason is None]
     assert not unmarked, f"blocks in a language the test cannot run, without <!-- not run: REASON -->: {unmarked}"
+
+
+def test_the_commands_that_do_not_run_still_match_the_code():
+    """A study or benchmark a page shows but the test cannot run: the files it names exist, and each sweep or tune
+    config it runs loads (so a moved, renamed or broken file fails here, with the page and line)."""
+    from sb3_vic.sweep import load_sweep
+    from sb3_vic.tune import load_tune_config
+
+    drifted = []
+    for page in pages():
+        for line, language, code, reason in code_blocks(page):
+            if language != "bash" or reason is None:
+                continue
+            for command in re.sub(r"\\\n\s*", " ", code).splitlines():
+                command = command.split("#")[0]
+                for path in re.findall(r"(?<![\w./-])((?:sweeps|benchmarks)/[\w./-]+\.(?:yml|py))", command):
+                    if not (ROOT / path).is_file():
+                        drifted.append(f"{page.relative_to(ROOT)}:{line}: {path} does not exist")
+                    elif "sb3_vic.sweep" in command and path.endswith(".yml"):
+                        load_sweep(ROOT / path)
+                    elif "sb3_vic.tune" in command and path.endswith(".yml"):
+                        load_tune_config(ROOT / path)
+    assert not drifted, "\n".join(drifted)
 
 
 def tiny(language: str, code: str) -> str:

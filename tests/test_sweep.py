@@ -151,9 +151,10 @@ def test_a_resumed_trial_must_match_the_env_it_ran_with(tmp_path):
 
 @pytest.mark.parametrize("name", ["hopper_reduced", "kuka_height_reduced"])
 def test_the_committed_sweeps_still_match_their_configs(name):
-    """So README's reproduction command resumes them (runs saved before configs named their backend too)."""
+    """So their commands resume them (runs saved before configs named their backend too; hopper_reduced pins the
+    packaged entries it ran with)."""
     root = Path(__file__).resolve().parents[1]
-    sweep = load_sweep(root / "sweeps" / f"{name}.yml")
+    sweep = load_sweep(root / "sweeps" / "pilots" / f"{name}.yml")
     folder = root / sweep["out"] / "trials"
     finished = [t for t in expand(sweep) if (folder / t.name / "result.json").exists()]
     assert len(finished) == len(expand(sweep))

@@ -128,7 +128,7 @@ class HopperEnv(ImpedanceEnv):
         "friction": {"actuator": {"coulomb": 0.05, "viscous": 0.005}},
         "all of them (delay 2 ms)": {"actuator": {"delay": 2, "strength": 0.9, "coulomb": 0.05, "viscous": 0.005}},
     }
-    #: TD3's 150k steps on Hopper-VariableGain, two side by side (sweeps/hopper_study_300k.yml: 1499-2028 s
+    #: TD3's 150k steps on Hopper-VariableGain, two side by side (sweeps/paper/hopper_study_300k.yml: 1499-2028 s
     #: for 300k)
     default_run_minutes = {"sb3": 15.0}
     #: hopping: at least two hops per episode, of 0.1 m on average

@@ -187,11 +187,11 @@ class KukaCircleEnv(ImpedanceEnv):
     """
 
     #: under the ids' defaults SAC and TD3 both first solve at a median 120k steps (3 seeds each); SAC by the rule
-    #: of sweeps/kuka_td3.yml (the lower median wall clock) and for its more robust finals (docs/ARM_TASK.md, sec. 13)
+    #: of sweeps/pilots/kuka_td3.yml (the lower median wall clock) and for its more robust finals (docs/ARM_TASK.md, sec. 13)
     default_algo = "sac"
     #: SBX's SAC solved the task in 0.50x SB3's time (docs/ARM_TASK.md, section 12); the arm studies ran on it
     default_backend = "sbx"
-    #: 300k SAC steps on KukaCircleHeight, two side by side: about 22 min on SBX (sweeps/arm_study_height.yml),
+    #: 300k SAC steps on KukaCircleHeight, two side by side: about 22 min on SBX (sweeps/paper/arm_study_height.yml),
     #: so about 44 on SB3
     default_run_minutes = {"sbx": 22.0, "sb3": 44.0}
     camera = {"target": (0.55, 0.0, 0.85), "distance": 1.6, "yaw": 50.0, "pitch": -30.0}

@@ -1,7 +1,7 @@
 # rl_zoo3-style hyperparameters for TD3 on the sb3_vic ids (see docs/results.md).
 # Every hopper id shares one entry, every arm id another; the evidence these values were tuned on is in docs/results.md.
 
-# The hopper study's entries (sweeps/hopper_study_zoo.yml, from the equal-budget tuning sweeps/tuning/hopper/tuned.yml)
+# The hopper study's entries (sweeps/paper/hopper_study_zoo.yml, from the equal-budget tuning sweeps/tuning/hopper/tuned.yml)
 # at the study's 150k steps, where variable gain solved 9 of 10 seeds and every fixed gain of 3 or more 10 of 10
 # (docs/REPRODUCTION.md); at the earlier 60k default, about the median first-solved step, a third of the runs
 # did not hop.

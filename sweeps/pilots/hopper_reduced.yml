@@ -1,8 +1,9 @@
 # The paper's hopper study (Fig. 3), at a budget this 2-core machine can run:
-#   python -m sb3_vic.sweep sweeps/hopper_reduced.yml && python -m sb3_vic.report sweeps/results/hopper_reduced
+#   python -m sb3_vic.sweep sweeps/pilots/hopper_reduced.yml && python -m sb3_vic.report sweeps/results/hopper_reduced
 # 30 trials of 30k TD3 steps (about 2 minutes each, two side by side; a median run first hops after 24k).
 out: sweeps/results/hopper_reduced
 algo: td3
+conf_file: sweeps/pilots/hopper_zoo_before_0.2.yml  # the packaged entries it ran with (pinned when 0.2 changed them)
 n_timesteps: 30000
 eval_freq: 5000
 eval_episodes: 5

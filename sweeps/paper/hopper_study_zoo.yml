@@ -1,4 +1,4 @@
-# The hopper study's entries (sweeps/hopper_study.yml): sweeps/tuning/hopper/tuned.yml (python -m sb3_vic.tune,
+# The hopper study's entries (sweeps/paper/hopper_study.yml): sweeps/tuning/hopper/tuned.yml (python -m sb3_vic.tune,
 # 6 trials per arm at 30k steps, seed 0), each tracking id given its base id's entry; n_timesteps 150k.
 sb3_vic/Hopper-Torque-v0:
   n_timesteps: 150000

@@ -1,6 +1,6 @@
 # Issue 14, point 3 ("use the fastest learner and backend that give the same result"): the hopper study's
 # fixed Kp 5 arm on SBX (JAX), with the study's entries (hopper_study_zoo.yml), seeds 0-2, 150k steps, two
-# side by side. SB3's side is sweeps/hopper_study.yml's fixed Kp 5 seeds 0-2: final returns 236.2, 229.4 and
+# side by side. SB3's side is sweeps/paper/hopper_study.yml's fixed Kp 5 seeds 0-2: final returns 236.2, 229.4 and
 # 198.2, all solved, 1715-1795 s each as a pair. On the arm SBX trained SAC 2.0x faster with the same
 # outcome (docs/ARM_TASK.md, section 12); on the hopper one of six SBX seeds did not hop within 60k steps
 # in docs/BENCHMARKS.md's time-to-hop runs, so the hopper gets its own check.
@@ -13,7 +13,7 @@
 out: sweeps/results/hopper_sbx
 algo: td3
 backend: sbx
-conf_file: sweeps/hopper_study_zoo.yml
+conf_file: sweeps/paper/hopper_study_zoo.yml
 n_timesteps: 150000
 eval_freq: 10000
 eval_episodes: 5

@@ -1,5 +1,5 @@
 # The paper's manipulator study under table-height uncertainty (Fig. 6a), reduced:
-#   python -m sb3_vic.sweep sweeps/kuka_height_reduced.yml && python -m sb3_vic.report sweeps/results/kuka_height_reduced
+#   python -m sb3_vic.sweep sweeps/pilots/kuka_height_reduced.yml && python -m sb3_vic.report sweeps/results/kuka_height_reduced
 # 15 trials of 20k TD3 steps (about 1.5 minutes each, two side by side), all on circle 0.
 # They ran with the arm's earlier default target map, the whole joint range (docs/TARGET_MAPS.md).
 out: sweeps/results/kuka_height_reduced

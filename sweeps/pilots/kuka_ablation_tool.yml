@@ -1,8 +1,8 @@
 # Issue 13, point 2 ("for each change you keep, give its before/after learning curves over at least 3 seeds"):
-# the sphere tool, ablated from the final task. "After" is sweeps/arm_study_height.yml's variable-gain arm,
+# the sphere tool, ablated from the final task. "After" is sweeps/paper/arm_study_height.yml's variable-gain arm,
 # seeds 0-2 (the ids' defaults: reward "tuned", tool "sphere", relative map; SAC on SBX, 300k, circle = seed).
 # "Before" is the same trials with the flat flange, tool "flange", and nothing else changed.
-#   python -m sb3_vic.sweep sweeps/kuka_ablation_tool.yml
+#   python -m sb3_vic.sweep sweeps/pilots/kuka_ablation_tool.yml
 #   python benchmarks/time_to_solve.py sweeps/results/kuka_ablation_tool
 # The sphere was kept first for the physics (a soft table is as stiff as set, docs/ARM_TASK.md section 10),
 # then because SAC solved with it; this run says whether learning needs it.

@@ -2,15 +2,15 @@
 # One sweep per panel (sweeps/arm_study_{height,friction,stiffness}.yml; each report is one panel).
 # The three parametrisations x 5 seeds, on the arm's ids as the package poses them (reward "tuned",
 # docs/ARM_TASK.md section 11), SAC's packaged entry for every arm (the same hyperparameters: the arm's
-# equal-budget tuning, sweeps/tune_kuka.yml, was TD3's under the old reward), 300k steps (the budget at
+# equal-budget tuning, sweeps/paper/tune_kuka.yml, was TD3's under the old reward), 300k steps (the budget at
 # which the tuned reward solved, section 11). Seeds run over the paper's six circles ("each trained 6
 # times, each with a different circle"): seed s draws circle s mod 6. Each arm is listed once per seed,
 # so the trials run seed by seed and a panel cut short compares its parametrisations on the same seeds.
-#   python -m sb3_vic.sweep sweeps/arm_study_height.yml --max-workers 2
+#   python -m sb3_vic.sweep sweeps/paper/arm_study_height.yml --max-workers 2
 #   python -m sb3_vic.report sweeps/results/arm_study_height
-# Trained on SBX (pip install ".[sweep,sbx]"), by sweeps/kuka_sbx.yml's rule (SBX's SAC solved both seeds in
+# Trained on SBX (pip install ".[sweep,sbx]"), by sweeps/pilots/kuka_sbx.yml's rule (SBX's SAC solved both seeds in
 # 0.50x SB3's time). 15 trials, about 22 minutes each two side by side, so about 3 h on 2 workers.
-# A fourth arm, added after the 15 ran, by sweeps/arm_fixed_kp.yml's rule: fixed gain at 0.3x KUKA_KP
+# A fourth arm, added after the 15 ran, by sweeps/paper/arm_fixed_kp.yml's rule: fixed gain at 0.3x KUKA_KP
 # (90, 90, 45, 45, 15, 9, 3 Nm/rad), the better of the two softer gains that sweep tried, since the paper
 # compares against the best fixed gain. The rule said "its own folder"; it is an arm of this panel instead,
 # so that one report compares variable gain with both fixed gains on the same seeds. Its seeds 0 and 1 are

@@ -1,4 +1,4 @@
-# Issue 13, points 2 and 4: the circle error's two levers. With the progress term (sweeps/kuka_progress.yml)
+# Issue 13, points 2 and 4: the circle error's two levers. With the progress term (sweeps/pilots/kuka_progress.yml)
 # SAC circles on pace pressing 0.5-0.8 N off the target in 4 of 4 seeds, but misses the 2 cm circle error
 # (2.3-3.3 cm): the final models press the flat tool on its rim, tilted 21-44 deg, which lifts the tip
 # 1.2-2.4 cm, and the rest is radial drift (docs/ARM_TASK.md, section 9). The orientation term (weight 1)

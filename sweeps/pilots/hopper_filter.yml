@@ -1,4 +1,4 @@
-# Issue 14, point 2: the two options the smoothness pilot (sweeps/hopper_smoothness.yml) left to try,
+# Issue 14, point 2: the two options the smoothness pilot (sweeps/pilots/hopper_smoothness.yml) left to try,
 # at today's defaults (impact_shape "above_limit"). Hopper-VariableGain, the packaged TD3 entry, 60k
 # steps, seeds 0-2, as in that pilot. There the action filter alone (alpha 0.3) came closest: gain
 # chatter 0.21-0.35, median 0.30, every seed hopping; the low penalty alone halved the chatter (0.40).

@@ -1,5 +1,5 @@
 # Issue 17, point 3: did tuning change the ordering? The tuned entries (sweeps/tuning/hopper/tuned.yml,
-# chosen on seed 0) on fresh seeds 1-3, at the tuning's 30k steps; sweeps/hopper_packaged_check.yml runs
+# chosen on seed 0) on fresh seeds 1-3, at the tuning's 30k steps; sweeps/pilots/hopper_packaged_check.yml runs
 # the packaged entries on the same seeds, with the same code.
 out: sweeps/results/hopper_tuned_check
 algo: td3

@@ -1,7 +1,7 @@
 # Issue 13, point 3 ("measure env steps and wall-clock to solve on the arm ... the median of at least 3 seeds,
 # side by side with TD3"): TD3 on the arm as the ids pose it (reward "tuned", tool "sphere"), its packaged
 # entry ([64, 64], noise 0.1), on SBX like SAC's side, seeds 0-2, 300k steps, two side by side.
-# SAC's side is sweeps/kuka_sbx.yml, the same env, backend and budget (seeds 0 and 1 there: first solved at
+# SAC's side is sweeps/pilots/kuka_sbx.yml, the same env, backend and budget (seeds 0 and 1 there: first solved at
 # 120k / 70k steps, 534 / 313 s; its seed 2 runs with this sweep for a median of three).
 # TD3 was last run on the arm under the kernel reward with the flange (docs/ARM_TASK.md, section 4), where
 # it pressed the tool still while SAC moved it.

@@ -1,9 +1,9 @@
 # Issue 13, point 2: the sphere tool tip. The flat flange pressed on its rim lifts the tool tip off the
-# table (sweeps/kuka_progress.yml: tilted 21-44 deg, lifted 1.2-2.4 cm), and on soft tables each of its up
+# table (sweeps/pilots/kuka_progress.yml: tilted 21-44 deg, lifted 1.2-2.4 cm), and on soft tables each of its up
 # to four contact points carries the stiffness and the wrist sinks onto the table at 50-100 N/m
 # (docs/ARM_TASK.md, section 10). tool="sphere" (a 1.5 cm sphere on a 12 cm stylus, whose tip is its
 # lowest point) touches at one point, so the table is as stiff as set. One change against
-# sweeps/kuka_posture.yml (whose seeds 0 and 1 solved 5 of 5 at 300k): its env and learner (kernel reward,
+# sweeps/pilots/kuka_posture.yml (whose seeds 0 and 1 solved 5 of 5 at 300k): its env and learner (kernel reward,
 # velocity weight 3 paid in contact, sharpness 2 above, force weight 4, progress weight 2, orientation
 # weight 5, distance weight 3; SAC's packaged entry), seeds 0 and 1, 300k steps, tool="sphere".
 # (The circle error no longer counts a tip's depth into a soft table; on KukaCircleHeight's rigid tables

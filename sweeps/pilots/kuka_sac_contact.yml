@@ -1,5 +1,5 @@
 # Issue 13, points 2-4: SAC with the velocity term paid only in contact (weight 3), 5 seeds, 200k steps.
-# Its 120k pilot (sweeps/kuka_velocity_contact.yml) met the pilot's rule: circle progress 0.86, in contact
+# Its 120k pilot (sweeps/pilots/kuka_velocity_contact.yml) met the pilot's rule: circle progress 0.86, in contact
 # 100 %, circle error 3.5 cm, force error 5.0 N (0 of 5 episodes solved); TD3 on the same env made
 # progress 0.16-0.19 at 120-140k. 200k steps is what fits this sitting (about 32 min a trial, two side
 # by side); the issue's goal allows 300k.

@@ -1,8 +1,8 @@
 # Issue 13, point 2 ("for each change you keep, give its before/after learning curves over at least 3 seeds"):
-# the kept reward, ablated from the final task. "After" is sweeps/arm_study_height.yml's variable-gain arm,
+# the kept reward, ablated from the final task. "After" is sweeps/paper/arm_study_height.yml's variable-gain arm,
 # seeds 0-2 (the ids' defaults: reward "tuned", tool "sphere", relative map; SAC on SBX, 300k, circle = seed).
 # "Before" is the same trials with the package's first reward, reward "linear", and nothing else changed.
-#   python -m sb3_vic.sweep sweeps/kuka_ablation_reward.yml
+#   python -m sb3_vic.sweep sweeps/pilots/kuka_ablation_reward.yml
 #   python benchmarks/arm_task_curves.py sweeps/results/kuka_ablation_reward sweeps/results/kuka_ablation_tool \
 #       sweeps/results/arm_study_height docs/arm_ablation_curves.png --arm-contains VariableGain --seeds 0 1 2
 # "Solved" is physical (circle, force, contact, progress), so it compares across rewards; returns do not.
