@@ -9,12 +9,15 @@ import subprocess
 import sys
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
+import onnxruntime
 import pytest
 import yaml
 from conftest import default_sigint
 from stable_baselines3 import TD3
 
+from sb3_vic.algos import algo_class
 from sb3_vic.evaluate import main as evaluate
 from sb3_vic.export import main as export
 from sb3_vic.report import main as report
@@ -75,11 +78,23 @@ def test_export_of_each_learner_writes_its_files_from_the_chosen_model_into_the_
     train(["--algo", algo, "--backend", "sb3", "--env", HOPPER, "-n", "300", "-f", str(tmp_path), *TINY,
            "--eval-freq", "150", "--eval-episodes", "1", "--env-kwargs", "episode_duration:0.3"])
     run = tmp_path / algo / "Hopper-VariableGain-v0_1"
+    learner = algo_class(algo)
+    env = gym.make(HOPPER)
+    learner("MlpPolicy", env, seed=123).save(run / "other.zip")  # a model that acts unlike final_model.zip
+    env.close()
     out = tmp_path / "exported"
-    export([str(run), "--model", "best_model.zip", "--out", str(out)])
+    export([str(run), "--model", "other.zip", "--out", str(out)])
     assert capsys.readouterr().out.strip().endswith(f"to {out}")
     about = json.loads((out / "policy.json").read_text())
-    assert about["model"] == "best_model.zip" and (out / "policy.onnx").is_file()
+    assert about["model"] == "other.zip" and (out / "policy.onnx").is_file()
+    # the exported policy acts as the chosen model does (an episode's first step passes the filter unchanged)
+    obs = np.random.default_rng(0).normal(size=(1, 6)).astype(np.float32)
+    session = onnxruntime.InferenceSession(str(out / "policy.onnx"))
+    (action,) = session.run(["action"], {"obs": obs, "q": np.zeros((1, 2)), "action_prev": np.full((1, 4), np.nan)})
+    chosen, final = (learner.load(run / name, device="cpu").predict(obs, deterministic=True)[0]
+                     for name in ("other.zip", "final_model.zip"))
+    np.testing.assert_allclose(action, chosen, atol=1e-5)
+    assert not np.allclose(chosen, final, atol=1e-3)
     assert not (run / "export").exists()
     with pytest.raises(SystemExit, match="no_such.zip"):
         export([str(run), "--model", "no_such.zip"])
