@@ -1,6 +1,7 @@
 """Registered ids, the checkers of gymnasium and SB3, determinism, and physics servers freed."""
 
 import copy
+import importlib.util
 import gc
 import pickle
 import subprocess
@@ -95,7 +96,10 @@ def test_an_env_dropped_without_close_frees_its_physics_server():
 def test_closing_twice_and_exiting_without_close_print_nothing():
     """close() then garbage collection, and a script that ends without close() (at interpreter exit
     pybullet's module may be torn down before the env): no traceback on stderr."""
-    code = ("import gc, gymnasium as gym\n"
+    # with JAX imported (SBX's users) the interpreter tears pybullet's module down before the env: the case that
+    # printed "Exception ignored in ImpedanceEnv.__del__ ... TypeError"
+    jax = "import jax\n" if importlib.util.find_spec("jax") else ""
+    code = (jax + "import gc, gymnasium as gym\n"
             "closed = gym.make('sb3_vic:sb3_vic/Hopper-Torque-v0'); closed.close(); del closed; gc.collect()\n"
             "kept = gym.make('sb3_vic/KukaCircle-Torque-v0'); kept.reset(seed=0)\n"
             "print('done')\n")
