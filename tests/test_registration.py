@@ -1,8 +1,8 @@
 """Registered ids, the checkers of gymnasium and SB3, determinism, and physics servers freed."""
 
 import copy
-import importlib.util
 import gc
+import importlib.util
 import pickle
 import subprocess
 import sys
