@@ -187,7 +187,8 @@ class KukaCircleEnv(ImpedanceEnv):
     """
 
     #: under the ids' defaults SAC and TD3 both first solve at a median 120k steps (3 seeds each); SAC by the rule
-    #: of sweeps/pilots/kuka_td3.yml (the lower median wall clock) and for its more robust finals (docs/ARM_TASK.md, sec. 13)
+    #: of sweeps/pilots/kuka_td3.yml (the lower median wall clock) and for its more robust finals
+    #: (docs/ARM_TASK.md, sec. 13)
     default_algo = "sac"
     #: SBX's SAC solved the task in 0.50x SB3's time (docs/ARM_TASK.md, section 12); the arm studies ran on it
     default_backend = "sbx"
