@@ -131,9 +131,3 @@ def entry_for(config: dict[str, dict[str, Any]], env_id: str, path: str | Path) 
     if "n_timesteps" not in entry:
         raise ConfigError(f"the entry for {env_id} in {path} lacks n_timesteps")
     return entry
-
-
-def packaged_entry(algo: str, env_id: str) -> dict[str, Any]:
-    """The packaged zoo config's entry of ``algo`` for ``env_id`` (ConfigError if it has none)."""
-    path = packaged_config(algo)
-    return entry_for(load_config(path), env_id, path)

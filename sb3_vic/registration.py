@@ -11,6 +11,7 @@ so ``gym.make(id).spec.to_json()`` round-trips.
 from __future__ import annotations
 
 import difflib
+import importlib
 import inspect
 import sys
 from dataclasses import dataclass, field
@@ -117,20 +118,39 @@ def registered_ids() -> list[str]:
     return [env_id(*variant) for task in TASKS for variant in _variants(task)]
 
 
+def split_module(id_: str) -> tuple[str | None, str]:
+    """``("my_robot", "sb3_vic/Press-VariableGain-v0")`` for gymnasium's ``"my_robot:sb3_vic/Press-VariableGain-v0"``
+    (the module that registers an outside robot's ids), ``(None, id_)`` for an id without one."""
+    module, sep, rest = id_.partition(":")
+    return (module, rest) if sep else (None, id_)
+
+
 def variant_of(id_: str) -> tuple[str, str, bool]:
-    """``(task, control, tracking)`` of a registered id; KeyError for any other id."""
-    return {env_id(*variant): variant for task in TASKS for variant in _variants(task)}[id_]
+    """``(task, control, tracking)`` of a registered id (with or without its ``MODULE:``); KeyError for any other."""
+    return {env_id(*variant): variant for task in TASKS for variant in _variants(task)}[split_module(id_)[1]]
 
 
 def resolve_env_id(name: str) -> str:
-    """The registered id for ``name`` (the ``sb3_vic/`` prefix may be left out)."""
+    """The registered id for ``name`` (the ``sb3_vic/`` prefix may be left out). ``MODULE:ID`` (gymnasium's
+    form) imports ``MODULE`` first, which registers an outside robot, and keeps the prefix, so that every
+    process that makes the env (a resumed run, a Ray worker) imports it too."""
+    module, name_in_module = split_module(name)
+    if module is not None:
+        try:
+            importlib.import_module(module)
+        except Exception as error:  # noqa: BLE001 (any import error is the user's module's, told in one line)
+            raise ConfigError(f"--env {name}: cannot import {module!r}: {type(error).__name__}: {error}") from None
     known = registered_ids()
-    candidate = name if "/" in name else f"{NAMESPACE}/{name}"
+    candidate = name_in_module if "/" in name_in_module else f"{NAMESPACE}/{name_in_module}"
     if candidate in known:
-        return candidate
+        return candidate if module is None else f"{module}:{candidate}"
     close = difflib.get_close_matches(candidate, known, n=3, cutoff=0.5)
     hint = f"; close matches: {', '.join(close)}" if close else f"; known ids: {', '.join(known)}"
-    raise ConfigError(f"unknown env id {name!r}{hint}")
+    outside = ("" if module is not None else
+               ". A robot of your own registers its ids when its module is imported: give --env MODULE:ID "
+               f"(e.g. my_robot:{candidate}, with my_robot.py in the current folder or on PYTHONPATH)")
+    where = f" (after importing {module!r}, which registered no such id)" if module is not None else ""
+    raise ConfigError(f"unknown env id {name!r}{where}{hint}{outside}")
 
 
 def id_defaults(id_: str) -> dict[str, Any]:
@@ -138,7 +158,7 @@ def id_defaults(id_: str) -> dict[str, Any]:
     defaults of its env class, parametrisation and tracking reward (``render_mode`` aside),
     overridden by the id's registered kwargs. Runs record them, so that a saved run rebuilds the
     env it ran with after any package default changes."""
-    return {**constructor_defaults(id_), **gym.spec(id_).kwargs}
+    return {**constructor_defaults(id_), **gym.spec(split_module(id_)[1]).kwargs}
 
 
 def constructor_defaults(id_: str) -> dict[str, Any]:
@@ -197,13 +217,57 @@ def missing_pieces(env_class: type) -> list[str]:
     return missing
 
 
+def check_robot(env_class: type[ImpedanceEnv], env_kwargs: dict[str, Any]) -> None:
+    """Build one env of ``env_class`` and check what generic code needs of it; ValueError in one line naming the
+    missing piece: an ``observation_space`` (a flat Box) that its observations fit, metrics and figures that
+    the info of a step gives them, and ``solved_criteria`` naming metrics the robot computes."""
+    name = env_class.__name__
+    kwargs = {**env_class.task_defaults, **env_kwargs}
+    try:
+        env = env_class(**kwargs)
+    except AttributeError as error:
+        raise ValueError(f"{name} cannot be registered as a robot: building it failed ({error})") from None
+    try:
+        space = getattr(env, "observation_space", None)
+        if not (isinstance(space, gym.spaces.Box) and len(space.shape) == 1):
+            raise ValueError(f"{name} cannot be registered as a robot: its __init__ must set observation_space to a "
+                             f"flat gymnasium Box after super().__init__, got {space!r}")
+        obs, _ = env.reset(seed=0)
+        if np.shape(obs) != space.shape:
+            raise ValueError(f"{name} cannot be registered as a robot: _observe gives shape {np.shape(obs)}, "
+                             f"its observation_space {space.shape}")
+        zero = np.zeros(env.n_joints)
+        info = env.step({"q_des": np.asarray(env.nominal_posture, dtype=np.float64), "kp": zero, "kd": zero,
+                         "tau_ff": zero})[4]
+        for piece, call in (("episode_metrics", lambda: env_class.episode_metrics([info, info], env.dt)),
+                            ("episode_figures", lambda: env_class.episode_figures({"check": [info, info]}, env.dt))):
+            try:
+                result = call()
+            except KeyError as error:
+                raise ValueError(f"{name} cannot be registered as a robot: {piece} reads info[{error}], which a step's "
+                                 f"info lacks (give it in _step_info); the info has {sorted(info)}") from None
+            if piece == "episode_metrics":
+                unknown = sorted(set(env_class.solved_criteria) - set(result))
+                if unknown:
+                    raise ValueError(f"{name} cannot be registered as a robot: solved_criteria name {unknown}, which "
+                                     f"episode_metrics does not give (it gives {sorted(result)})")
+            else:
+                import matplotlib.pyplot as plt
+
+                for figure in result.values():
+                    plt.close(figure)
+    finally:
+        env.close()
+
+
 def register_robot(task: str, env_class: type[ImpedanceEnv], env_kwargs: dict[str, Any] | None = None,
-                   tracking: bool = True) -> list[str]:
+                   tracking: bool = True, check: bool = True) -> list[str]:
     """Register ``task``'s ids: ``env_class`` under each parametrisation (and with the tracking reward).
 
     The ids get the robot's ``task_defaults``, ``env_kwargs`` and ``control_defaults`` as their default kwargs.
     Returns the ids. ValueError, naming the missing piece, if ``env_class`` is not a complete
-    robot (``sb3_vic.envs.base.ROBOT_PIECES``), or if ``task`` is taken by another robot.
+    robot (``sb3_vic.envs.base.ROBOT_PIECES``; with ``check``, also :func:`check_robot` on one env built
+    with ``env_kwargs``), or if ``task`` is taken by another robot.
     """
     missing = missing_pieces(env_class)
     if missing:
@@ -211,6 +275,8 @@ def register_robot(task: str, env_class: type[ImpedanceEnv], env_kwargs: dict[st
         raise ValueError(f"{name} cannot be registered as a robot: it lacks {', '.join(missing)}")
     if not task.isidentifier():
         raise ValueError(f"task names are identifiers (letters, digits, _), got {task!r}")
+    if check and task not in TASKS:
+        check_robot(env_class, dict(env_kwargs or {}))
     new = Task(env_class, dict(env_kwargs or {}), tracking)
     if TASKS.get(task, new) != new:
         raise ValueError(f"task {task!r} is already registered with {TASKS[task]}")
@@ -237,8 +303,10 @@ def unregister_robot(task: str) -> None:
 
 def register_envs() -> None:
     """Register the package's own robots' ids (idempotent)."""
-    register_robot("Hopper", HopperEnv)
-    register_robot("KukaCircle", KukaCircleEnv)
-    register_robot("KukaCircleHeight", KukaCircleEnv, {"table_height_range": (0.8, 1.0)}, tracking=False)
-    register_robot("KukaCircleFriction", KukaCircleEnv, {"friction_range": (0.0, 1.0)}, tracking=False)
-    register_robot("KukaCircleStiffness", KukaCircleEnv, {"stiffness_range": (50.0, 500.0)}, tracking=False)
+    # their tests check them (check_robot would build five envs at every import)
+    register_robot("Hopper", HopperEnv, check=False)
+    register_robot("KukaCircle", KukaCircleEnv, check=False)
+    register_robot("KukaCircleHeight", KukaCircleEnv, {"table_height_range": (0.8, 1.0)}, tracking=False, check=False)
+    register_robot("KukaCircleFriction", KukaCircleEnv, {"friction_range": (0.0, 1.0)}, tracking=False, check=False)
+    register_robot("KukaCircleStiffness", KukaCircleEnv, {"stiffness_range": (50.0, 500.0)}, tracking=False,
+                   check=False)

@@ -249,12 +249,16 @@ def start_ray(address: str | None, local_cpus: int) -> None:
     machine (``ray.init`` would join it)."""
     import ray
 
+    # the workers import what the driver can (an outside robot's MODULE of --env MODULE:ID, in the current folder)
+    path = os.pathsep.join(filter(None, [os.getcwd(), os.environ.get("PYTHONPATH")]))
+    runtime_env = {"env_vars": {"PYTHONPATH": path}}
     if address:
         if address != "auto":
             check_reachable(address)
-        ray.init(address=address, log_to_driver=False)
+        ray.init(address=address, log_to_driver=False, runtime_env=runtime_env)
     else:
-        ray.init(address="local", num_cpus=local_cpus, include_dashboard=False, log_to_driver=False)
+        ray.init(address="local", num_cpus=local_cpus, include_dashboard=False, log_to_driver=False,
+                 runtime_env=runtime_env)
 
 
 #: what must match for a finished trial to count in a resumed sweep; ``env`` is the env the trial ran with

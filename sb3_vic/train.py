@@ -23,14 +23,15 @@ import torch
 from sb3_vic import runs
 from sb3_vic.algos import BACKENDS, default_algo, default_backend
 from sb3_vic.config import ALGOS, ConfigError, parse_key_values
-from sb3_vic.registration import resolve_env_id, robot_class
+from sb3_vic.registration import resolve_env_id, robot_class, split_module
 from sb3_vic.training import TrainOptions, algo_kwargs, load_resumable, run_config, train
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m sb3_vic.train", description=__doc__.split("\n")[0])
     parser.add_argument("--algo", help=f"one of {', '.join(ALGOS)} (default: the task's, see docs/training.md)")
-    parser.add_argument("--env", help="an sb3_vic id, e.g. sb3_vic/Hopper-VariableGain-v0")
+    parser.add_argument("--env", help="an sb3_vic id, e.g. sb3_vic/Hopper-VariableGain-v0, or MODULE:ID for a robot "
+                                      "that MODULE registers (docs/adding_a_robot.md)")
     parser.add_argument("--resume", metavar="RUN_DIR", help="continue a stopped or killed run from its checkpoint")
     parser.add_argument("--conf-file", help="rl_zoo3-style YAML (default: the packaged zoo_configs/<algo>.yml)")
     parser.add_argument("--seed", type=int, default=0)
@@ -38,7 +39,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--env-kwargs", nargs="+", metavar="KEY:VALUE", help="env kwargs, e.g. kp:3.0")
     parser.add_argument("--hyperparams", nargs="+", metavar="KEY:VALUE", help="override hyperparameters")
     parser.add_argument("-f", "--log-folder", default="logs", help="runs go to <log-folder>/<algo>/<env>_<n>/")
-    parser.add_argument("--eval-freq", type=int, default=10000, help="evaluate every N steps (-1: never)")
+    parser.add_argument("--eval-freq", type=int, default=10000,
+                        help="evaluate every N steps, and at the end of a shorter run (-1: never)")
     parser.add_argument("--eval-episodes", type=int, default=5)
     parser.add_argument("--checkpoint-freq", type=int, default=10000,
                         help="save a checkpoint every N steps (-1: only on Ctrl-C or SIGTERM)")
@@ -69,6 +71,9 @@ def resolve_config(args: argparse.Namespace) -> tuple[dict, list[str]]:
         overrides["n_timesteps"] = args.n_timesteps
     config = run_config(algo, env_id, args.seed, args.conf_file, overrides,
                         parse_key_values(args.env_kwargs, "--env-kwargs"), backend)
+    source = config["hyperparams_source"]
+    if not source.endswith(f"entry for {split_module(env_id)[1]}"):  # an id the zoo config does not list
+        notes.append(f"hyperparams: {source}")
     if args.n_timesteps is None:
         steps = int(config["hyperparams"]["n_timesteps"])
         minutes = robot_class(env_id).default_run_minutes.get(backend) if args.algo is None and not (

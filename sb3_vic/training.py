@@ -34,7 +34,7 @@ from sb3_vic.algos import algo_class
 from sb3_vic.callbacks import ImpedanceFigureCallback, ImpedanceLoggerCallback
 from sb3_vic.config import ConfigError, entry_for, load_config, packaged_config, parse_value
 from sb3_vic.policies import MlpPolicy
-from sb3_vic.registration import id_defaults, resolve_env_id
+from sb3_vic.registration import id_defaults, resolve_env_id, robot_class, split_module
 
 NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
 #: rl_zoo3 keys that name Python objects to import (wrappers, callbacks) or stack frames
@@ -76,14 +76,40 @@ def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = No
     after a default changes."""
     algo_class(algo, backend)  # known, and SBX installed?
     env_id = resolve_env_id(env)
-    path = Path(conf_file) if conf_file else packaged_config(algo)
-    hyperparams = {**entry_for(load_config(path), env_id, path), **(overrides or {})}
+    entry, path, source = zoo_entry(algo, env_id, conf_file)
+    hyperparams = {**entry, **(overrides or {})}
     n_timesteps = hyperparams["n_timesteps"]
     if isinstance(n_timesteps, bool) or not isinstance(n_timesteps, (int, float)) or n_timesteps < 1:
         raise ConfigError(f"n_timesteps must be a positive number, got {n_timesteps!r}")
     return {"algo": algo, "backend": backend, "env_id": env_id, "seed": seed, "conf_file": str(path),
+            "hyperparams_source": source,
             "env_kwargs": dict(env_kwargs or {}), "env_defaults": id_defaults(env_id),
             "hyperparams": hyperparams, "sb3_vic_version": sb3_vic.__version__}
+
+
+def zoo_entry(algo: str, env_id: str, conf_file: str | Path | None = None) -> tuple[dict[str, Any], Path, str]:
+    """The hyperparameters of ``env_id`` for ``algo``, the config file they come from and a line saying where.
+
+    ``conf_file`` must have an entry for the id. Without one, the packaged ``zoo_configs/<algo>.yml`` gives the
+    id's entry; for an id it lacks (a robot of the user's), the robot class's ``zoo_entries[algo]`` where it
+    declares one, else the file's ``default`` entry."""
+    plain = split_module(env_id)[1]
+    path = Path(conf_file) if conf_file else packaged_config(algo)
+    entries = load_config(path)
+    if conf_file and plain not in entries:
+        try:
+            entry_for(entries, plain, path)
+        except ConfigError as error:
+            raise ConfigError(f"{error}. Add one (rl_zoo3's format, with n_timesteps), or leave --conf-file out to "
+                              "take the packaged config's entry, the robot's zoo_entries or the packaged default "
+                              "entry") from None
+    if plain in entries:
+        return entry_for(entries, plain, path), path, f"{path.name}'s entry for {plain}"
+    robot = robot_class(env_id)
+    if algo in robot.zoo_entries:
+        return dict(robot.zoo_entries[algo]), path, f"{robot.__name__}.zoo_entries[{algo!r}] ({path.name} has no entry)"
+    return (entry_for(entries, "default", path), path,
+            f"{path.name}'s default entry: it has no entry for {plain}, nor does {robot.__name__}.zoo_entries")
 
 
 def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:
@@ -269,12 +295,14 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
     stop = StopOnSignal()
     callbacks: list[BaseCallback] = [ImpedanceLoggerCallback(), stop]
     if options.eval_freq > 0:
+        # a run shorter than eval_freq is evaluated once, at its end: it too gets best_model.zip and a figure
+        eval_freq = min(options.eval_freq, int(hyperparams["n_timesteps"]))
         after_evaluation: list[BaseCallback] = [
             ImpedanceFigureCallback(config["env_id"], runs.env_kwargs_of(config), seed=config["seed"] + 2000)]
         if options.on_evaluation is not None:
             after_evaluation.append(ReportEvaluation(options.on_evaluation))
         evaluation = EvalCallback(eval_env, n_eval_episodes=options.eval_episodes,
-                                  eval_freq=max(options.eval_freq // env.num_envs, 1), log_path=str(run_dir),
+                                  eval_freq=max(eval_freq // env.num_envs, 1), log_path=str(run_dir),
                                   best_model_save_path=str(run_dir), verbose=0,
                                   callback_after_eval=CallbackList(after_evaluation))
         for callback in after_evaluation:  # a CallbackList's members do not learn their EvalCallback otherwise

@@ -54,9 +54,10 @@ from typing import Any
 
 import yaml
 
-from sb3_vic.config import ConfigError, is_int, load_yaml, packaged_entry, parse_value
+from sb3_vic.config import ConfigError, is_int, load_yaml, parse_value
 from sb3_vic.runs import atomic_write_text
 from sb3_vic.sweep import start_ray
+from sb3_vic.training import zoo_entry
 
 #: what a search may tune: the learner's main hyperparameters (rl_zoo3 names; ``net_arch`` is
 #: ``policy_kwargs``' network, the same for actor and critic)
@@ -104,7 +105,7 @@ def load_tune_config(path: Path) -> dict[str, Any]:
             raise ConfigError(f"{path}: two arms on {arm['env']}: tuned.yml holds one entry per env id, so "
                               "tune arms of one id with other env_kwargs in another config")
         seen[arm["env"]] = arm
-        packaged_entry(config["algo"], arm["env"])
+        zoo_entry(config["algo"], arm["env"])
     return config
 
 
@@ -218,7 +219,7 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
     from ray.tune.search.optuna import OptunaSearch
 
     folder = Path(tuning["out"]).resolve() / arm_name(arm)
-    start = packaged_point(packaged_entry(tuning["algo"], arm["env"]), tuning["search"])
+    start = packaged_point(zoo_entry(tuning["algo"], arm["env"])[0], tuning["search"])
     searcher = OptunaSearch(metric="score", mode="max", seed=tuning["seed"],
                             points_to_evaluate=[start] if start is not None else None)
     scheduler = ASHAScheduler(time_attr="env_steps", metric="score", mode="max", max_t=tuning["n_timesteps"],
@@ -246,7 +247,7 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
 
 def tuned_entry(arm: dict[str, Any], tuning: dict[str, Any], best: dict[str, Any]) -> dict[str, Any]:
     """The arm's id's packaged zoo entry with the best trial's values."""
-    return {**packaged_entry(tuning["algo"], arm["env"]), **overrides_of(best["params"])}
+    return {**zoo_entry(tuning["algo"], arm["env"])[0], **overrides_of(best["params"])}
 
 
 def markdown(results: dict[str, list[dict[str, Any]]], tuning: dict[str, Any]) -> str:

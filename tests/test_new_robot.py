@@ -52,7 +52,6 @@ class LeverEnv(ImpedanceEnv):
                                   linkInertialFramePositions=[(LEVER / 2, 0, 0)],
                                   linkInertialFrameOrientations=[(0, 0, 0, 1)], linkParentIndices=[0],
                                   linkJointTypes=[p.JOINT_REVOLUTE], linkJointAxis=[(0, 1, 0)], physicsClientId=cid)
-        p.setJointMotorControl2(robot, 0, p.VELOCITY_CONTROL, force=0.0, physicsClientId=cid)
         scale = p.createCollisionShape(p.GEOM_BOX, halfExtents=(0.1, 0.1, 0.05), physicsClientId=cid)
         self._scale = p.createMultiBody(0.0, scale, basePosition=(0.25, 0, 0.1), physicsClientId=cid)
         self._force = 0.0

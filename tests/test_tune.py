@@ -3,8 +3,8 @@
 import pytest
 import yaml
 
-from sb3_vic.config import ConfigError, packaged_entry, parse_value
-from sb3_vic.training import run_config
+from sb3_vic.config import ConfigError, parse_value
+from sb3_vic.training import run_config, zoo_entry
 from sb3_vic.tune import load_tune_config, main, run_tuning
 
 CONFIG = """out: {out}
@@ -61,7 +61,7 @@ def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_a
     tuned = yaml.safe_load(tuned_path.read_text())
     record = yaml.safe_load((out / "tuning.yml").read_text())
     for env_id in ("sb3_vic/Hopper-FixedGain-v0", "sb3_vic/Hopper-VariableGain-v0"):
-        name, entry, packaged_values = env_id.split("/")[1], tuned[env_id], packaged_entry("td3", env_id)
+        name, entry, packaged_values = env_id.split("/")[1], tuned[env_id], zoo_entry("td3", env_id)[0]
         trials = record["results"][name]
         # the equal budget: each arm gets the same number of trials, none past n_timesteps
         assert len(trials) == 2 and all(t["env_steps"] in (200, 400) for t in trials)

@@ -92,6 +92,9 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     #: the backend it uses when ``--backend`` is left out: ``"sb3"``, or ``"sbx"`` where SBX is installed
     #: (without SBX it falls back to SB3 and says so)
     default_backend: ClassVar[str] = "sb3"
+    #: hyperparameters by learner (an rl_zoo3 entry each) for ids that the packaged zoo configs do not list (a
+    #: robot of the user's); where a learner has none here, its packaged config's ``default`` entry
+    zoo_entries: ClassVar[dict[str, dict[str, Any]]] = {}
     #: minutes the default command (default learner and budget) took here, by backend, on one core of a
     #: 2-core CPU with another training beside it; printed when a run starts with the defaults
     default_run_minutes: ClassVar[dict[str, float]] = {}
@@ -162,6 +165,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         p.setTimeStep(self.physics_dt, physicsClientId=self._client)
         p.setGravity(0.0, 0.0, -9.81, physicsClientId=self._client)
         self.robot, self.joint_ids = self._build_world()
+        self._free_default_motors()
         for link in range(-1, p.getNumJoints(self.robot, physicsClientId=self._client)):
             p.changeDynamics(self.robot, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
                              physicsClientId=self._client)
@@ -172,9 +176,20 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self._has_reset = False  # the world is only set up by reset(), as gymnasium's API requires
         self._hold_zero_command()
 
+    def _free_default_motors(self) -> None:
+        """Switch off pybullet's default velocity motor of every revolute and prismatic joint of the robot (the
+        actuated ones and passive ones such as the hopper's slider): left on, it holds a joint still against the
+        law's torques, silently."""
+        cid = self._client
+        movable = [j for j in range(p.getNumJoints(self.robot, physicsClientId=cid))
+                   if p.getJointInfo(self.robot, j, physicsClientId=cid)[2] in (p.JOINT_REVOLUTE, p.JOINT_PRISMATIC)]
+        p.setJointMotorControlArray(self.robot, movable, p.VELOCITY_CONTROL, forces=[0.0] * len(movable),
+                                    physicsClientId=cid)
+
     # --- subclass interface -------------------------------------------------------------
     def _build_world(self) -> tuple[int, list[int]]:
-        """Load the robot and scene; return the robot's body id and its actuated joint ids."""
+        """Load the robot and scene; return the robot's body id and its actuated joint ids, in ``joint_names``
+        order. (The base class then switches pybullet's default joint motors off.)"""
         raise NotImplementedError
 
     def _reset_world(self) -> None:

@@ -197,9 +197,6 @@ class HopperEnv(ImpedanceEnv):
                  for j in range(p.getNumJoints(robot, physicsClientId=cid))}
         self._slider, self._foot = names["slider"], names["foot_fixed"]
         joint_ids = [names["hip"], names["knee"]]
-        # Free the slider and leg joints of pybullet's default velocity motors.
-        all_joints = [self._slider, *joint_ids]
-        p.setJointMotorControlArray(robot, all_joints, p.VELOCITY_CONTROL, forces=[0.0] * 3, physicsClientId=cid)
         half = (1.0, 1.0, 0.5)
         shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=cid)
         visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=(0.35, 0.55, 0.35, 1.0),

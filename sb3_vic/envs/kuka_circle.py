@@ -311,7 +311,6 @@ class KukaCircleEnv(ImpedanceEnv):
         urdf = sphere_tool_urdf() if self.tool == "sphere" else f"{pybullet_data.getDataPath()}/kuka_iiwa/model.urdf"
         robot = p.loadURDF(urdf, basePosition=(0, 0, BASE_HEIGHT), useFixedBase=True, physicsClientId=cid)
         joint_ids = list(range(7))
-        p.setJointMotorControlArray(robot, joint_ids, p.VELOCITY_CONTROL, forces=[0.0] * 7, physicsClientId=cid)
         for j in joint_ids:
             p.changeDynamics(robot, j, jointLowerLimit=-LWR_JOINT_LIMITS[j], jointUpperLimit=LWR_JOINT_LIMITS[j],
                              maxJointVelocity=LWR_VELOCITY_LIMITS[j], physicsClientId=cid)

@@ -64,3 +64,9 @@ sb3_vic/KukaCircleStiffness-Torque-v0: *kuka
 sb3_vic/KukaCircleStiffness-FixedGain-v0: *kuka
 
 sb3_vic/KukaCircleStiffness-VariableGain-v0: *kuka
+
+# Any id this file does not list (a robot of your own, docs/adding_a_robot.md): the hopper entry at 100k steps;
+# a robot class may declare its own in zoo_entries.
+default:
+  <<: *hopper
+  n_timesteps: !!float 1e5
