@@ -20,6 +20,7 @@ DOCS = ROOT / "docs"
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)\)")
 FENCE = re.compile(r"^\s*```(\w*)\s*$")
 NOT_RUN = re.compile(r"^<!-- not run: (.+) -->$")
+AS_FILE = re.compile(r"^<!-- file: ([\w.]+) -->$")  # a block the reader saves as a file: the test writes it
 TINY_TRAIN = ("-n 300 --eval-freq 150 --eval-episodes 1 --checkpoint-freq -1 --no-progress "
               "--hyperparams learning_starts:100 batch_size:32")
 
@@ -37,7 +38,8 @@ def pages() -> list[Path]:
 
 
 def code_blocks(path: Path) -> list[tuple[int, str, str, str | None]]:
-    """``(line, language, code, reason not run or None)`` of every fenced block of ``path``."""
+    """``(line, language, code, reason not run or None)`` of every fenced block of ``path``; a block saved as a
+    file has the reason ``file: NAME``."""
     lines = path.read_text().splitlines()
     blocks, i = [], 0
     while i < len(lines):
@@ -46,7 +48,9 @@ def code_blocks(path: Path) -> list[tuple[int, str, str, str | None]]:
             end = next(j for j in range(i + 1, len(lines)) if lines[j].strip().startswith("```"))
             after = next((line.strip() for line in lines[end + 1:end + 4] if line.strip()), "")
             reason = NOT_RUN.match(after)
-            blocks.append((i + 1, match.group(1), "\n".join(lines[i + 1:end]), reason and reason.group(1)))
+            saved = AS_FILE.match(after)
+            reason = reason.group(1) if reason else f"file: {saved.group(1)}" if saved else None
+            blocks.append((i + 1, match.group(1), "\n".join(lines[i + 1:end]), reason))
             i = end
         i += 1
     return blocks
@@ -91,7 +95,7 @@ def test_the_commands_that_do_not_run_still_match_the_code():
     drifted = []
     for page in pages():
         for line, language, code, reason in code_blocks(page):
-            if language != "bash" or reason is None:
+            if language != "bash" or reason is None or reason.startswith("file: "):
                 continue
             for command in re.sub(r"\\\n\s*", " ", code).splitlines():
                 command = command.split("#")[0]
@@ -123,8 +127,8 @@ def tiny(language: str, code: str) -> str:
     return "\n".join(commands)
 
 
-RUNNABLE = [(page, line, language, code) for page in pages() for line, language, code, reason in code_blocks(page)
-            if reason is None]
+RUNNABLE = [(page, line, language, code, reason) for page in pages()
+            for line, language, code, reason in code_blocks(page) if reason is None or reason.startswith("file: ")]
 
 
 def test_the_blocks_run_at_a_tiny_budget_in_the_sites_order(tmp_path):
@@ -132,7 +136,10 @@ def test_the_blocks_run_at_a_tiny_budget_in_the_sites_order(tmp_path):
     for name in ("zoo_configs", "sweeps", "benchmarks"):
         (tmp_path / name).symlink_to(ROOT / name)
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}", "MPLBACKEND": "Agg"}
-    for page, line, language, code in RUNNABLE:
+    for page, line, language, code, reason in RUNNABLE:
+        if reason is not None:  # "file: NAME": saved where the page tells the reader to save it
+            (tmp_path / reason.removeprefix("file: ")).write_text(code + "\n")
+            continue
         script = tiny(language, code)
         command = [sys.executable, "-c", script] if language == "python" else ["bash", "-euo", "pipefail", "-c", script]
         result = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, env=env)
