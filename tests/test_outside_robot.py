@@ -3,6 +3,7 @@
 the module too); an unknown id says how to make such a robot visible; ``register_robot`` refuses a robot with a
 missing piece in one line, after building one env of it."""
 
+import importlib.util
 import json
 import os
 import subprocess
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from gymnasium import spaces
 from lever import LeverEnv
 
@@ -56,12 +58,18 @@ def test_an_outside_robot_trains_evaluates_exports_and_sweeps_through_the_clis(u
     exported = cli(user_folder, "export", str(run))
     assert exported.returncode == 0, exported.stderr
     assert json.loads((run / "export" / "policy.json").read_text())["env_id"] == ID
-    (user_folder / "sweep.yml").write_text(f"out: sweep\nalgo: td3\nn_timesteps: 300\nseeds: [0]\neval_freq: 150\n"
+    backend = "backend: sbx\n" if importlib.util.find_spec("sbx") else ""  # SBX's sweep too, where installed
+    (user_folder / "sweep.yml").write_text(f"out: sweep\nalgo: td3\n{backend}n_timesteps: 300\nseeds: [0]\n"
+                                           "eval_freq: 150\n"
                                            f"eval_episodes: 1\narms:\n  - env: {ID}\n"
                                            "    hyperparams: {learning_starts: 100, batch_size: 32}\n")
     swept = cli(user_folder, "sweep", "sweep.yml", "--max-workers", "1")
     assert swept.returncode == 0, swept.stderr
     assert swept.stdout.strip().splitlines()[-1] == "1 trials done, 0 skipped (finished before)"
+    (trial,) = (user_folder / "sweep" / "trials").iterdir()
+    ran = yaml.safe_load((trial / "attempt_1" / "config.yml").read_text())
+    assert json.loads((trial / "result.json").read_text())["status"] == "done" and ran["env_id"] == ID
+    assert ran["backend"] == ("sbx" if backend else "sb3")
 
 
 def test_an_unknown_id_says_how_to_make_an_outside_robot_visible(user_folder):
