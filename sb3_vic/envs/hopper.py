@@ -128,9 +128,9 @@ class HopperEnv(ImpedanceEnv):
         "friction": {"actuator": {"coulomb": 0.05, "viscous": 0.005}},
         "all of them (delay 2 ms)": {"actuator": {"delay": 2, "strength": 0.9, "coulomb": 0.05, "viscous": 0.005}},
     }
-    #: TD3's 150k steps on Hopper-VariableGain, two side by side (sweeps/paper/hopper_study_300k.yml: 1499-2028 s
-    #: for 300k)
-    default_run_minutes = {"sb3": 15.0}
+    #: the default command's median over seeds 20-22 (18-27 min) beside another training and the test suite, on
+    #: this project's 2-core CPU machine (benchmarks/results/defaults_check/)
+    default_run_minutes = {"sb3": 22.0}
     #: hopping: at least two hops per episode, of 0.1 m on average
     solved_criteria = {"hops": (">=", 2.0), "jump_height_mean": (">=", MIN_JUMP_HEIGHT)}
 

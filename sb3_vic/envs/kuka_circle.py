@@ -192,9 +192,9 @@ class KukaCircleEnv(ImpedanceEnv):
     default_algo = "sac"
     #: SBX's SAC solved the task in 0.50x SB3's time (docs/ARM_TASK.md, section 12); the arm studies ran on it
     default_backend = "sbx"
-    #: 300k SAC steps on KukaCircleHeight, two side by side: about 22 min on SBX (sweeps/paper/arm_study_height.yml),
-    #: so about 44 on SB3
-    default_run_minutes = {"sbx": 22.0, "sb3": 44.0}
+    #: the default command's median over seeds 20-22 on SBX (29-37 min) beside another training and the test
+    #: suite, on this project's 2-core CPU machine (benchmarks/results/defaults_check/); SB3 takes about 2x
+    default_run_minutes = {"sbx": 34.0, "sb3": 68.0}
     camera = {"target": (0.55, 0.0, 0.85), "distance": 1.6, "yaw": 50.0, "pitch": -30.0}
     joint_names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7")
     damping_ratio = KUKA_DAMPING
