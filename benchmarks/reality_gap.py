@@ -36,7 +36,7 @@ def main() -> None:
         record = json.loads(result_file.read_text())
         model = result_file.parent / record["run_dir"] / "final_model.zip"
         env_id = run_config_of(model)["env_id"]
-        conditions = {"ideal": {}, **robot_class(env_id).reality_gaps}
+        conditions = {"ideal": {"actuator": None}, **robot_class(env_id).reality_gaps}
         for label, overrides in conditions.items():
             _, episodes = evaluate_model(model, None, overrides, seeds)
             per_arm[record["arm"]][label].append(summary([episode_metrics(e) for e in episodes]))

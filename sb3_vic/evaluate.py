@@ -54,7 +54,7 @@ def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> Non
     try:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
         env_id = evaluation_env_id(args.model, args.env, run_config_of(args.model))
-        conditions = ({"ideal": {}, **robot_class(env_id).reality_gaps} if kind == "reality_gap"
+        conditions = ({"ideal": {"actuator": None}, **robot_class(env_id).reality_gaps} if kind == "reality_gap"
                       else robustness_conditions(args.model, env_id, env_kwargs))
         results = episodes_by_condition(args.model, env_id, env_kwargs, conditions, seeds)
     except (ConfigError, ValueError) as error:

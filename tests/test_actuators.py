@@ -1,5 +1,7 @@
 """Actuator models against their definitions: delay, motor strength, Coulomb and viscous friction."""
 
+import json
+
 import gymnasium as gym
 import numpy as np
 import pybullet as p
@@ -104,3 +106,53 @@ def test_the_torque_speed_envelope_can_be_set_or_randomised_for_any_robot():
     info = env.step(command)[4]
     assert info["tau"][0] == pytest.approx(176.0 * (1.0 - 1.0 / 2.0), rel=1e-6)
     env.close()
+
+
+# --- training under randomised actuators ---------------------------------------------------------------
+@pytest.mark.parametrize("robot", [HopperEnv, KukaCircleEnv])
+def test_randomized_draws_each_episode_within_the_robots_preset(robot):
+    env = robot(actuator="randomized")
+    draws = []
+    for seed in range(8):
+        env.reset(seed=seed)
+        draws.append(env.actuator)
+    env.close()
+    for name, (low, high) in ((key.removesuffix("_range"), value)
+                              for key, value in robot.actuator_randomization.items()):
+        values = [getattr(draw, name) for draw in draws]
+        assert all(low <= v <= high for v in values) and len(set(values)) > 1, name
+
+
+@pytest.mark.parametrize("robot", [HopperEnv, KukaCircleEnv])
+def test_the_reality_gap_tests_outside_the_training_ranges(robot):
+    """At least one condition of ``evaluate --reality-gap`` lies outside what training under randomisation saw."""
+    ranges = {key.removesuffix("_range"): value for key, value in robot.actuator_randomization.items()}
+    outside = [label for label, condition in robot.reality_gaps.items()
+               if any(not ranges[name][0] <= value <= ranges[name][1]
+                      for name, value in condition["actuator"].items())]
+    assert outside, robot.__name__
+
+
+def test_randomized_is_one_kwarg_for_gym_make_the_cli_and_sweeps_and_bad_values_are_one_line_errors(tmp_path):
+    from sb3_vic.config import parse_key_values
+    from sb3_vic.training import TrainOptions, run_config, train
+
+    assert parse_key_values(["actuator:randomized"], "--env-kwargs") == {"actuator": "randomized"}
+    env = gym.make("sb3_vic/Hopper-VariableGain-v0", actuator="randomized")
+    env.reset(seed=0)
+    assert env.unwrapped.actuator.strength != 1.0
+    env.close()
+    config = run_config("td3", "Hopper-VariableGain-v0", 0, overrides={"n_timesteps": 200, "learning_starts": 100},
+                        env_kwargs={"actuator": "randomized", "episode_duration": 0.3})
+    assert train(config, tmp_path / "run", TrainOptions(eval_freq=-1, checkpoint_freq=-1, progress_bar=False))
+    from sb3_vic.evaluate import main as evaluate
+
+    # the reality gap's "ideal" is the ideal actuator, not the training's randomised one
+    evaluate(["--model", str(tmp_path / "run" / "final_model.zip"), "--episodes", "1", "--reality-gap",
+              "--out", str(tmp_path / "gap")])
+    report = json.loads((tmp_path / "gap" / "reality_gap.json").read_text())
+    assert report["conditions"]["ideal"]["overrides"] == {"actuator": None}
+    with pytest.raises(ValueError, match="^actuator must be a dict such as .*'randomized' .* or None, got 'random'$"):
+        HopperEnv(actuator="random")
+    with pytest.raises(ValueError, match="declares none$"):
+        type("Bare", (HopperEnv,), {"actuator_randomization": {}})(actuator="randomized")

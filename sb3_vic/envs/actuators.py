@@ -8,6 +8,11 @@ Isaac Lab's ``DelayedPDActuator`` and motor-strength randomisation do. At each p
     tau_motor     = strength * law(command used, q, dq)             # within the torque-speed envelope
     tau_joint     = tau_motor - coulomb * sign(dq) - viscous * dq    # what the joint receives
 
+The strength scales the whole law's torque, the robot's gravity feedforward (``tau_comp``) included: a
+real arm computes its gravity compensation from its model, but the motor delivers it through the same
+torque constant, so a motor at 80 % delivers 80 % of the compensation too (the error is the motor's, not
+the model's).
+
 ``max_joint_velocity`` (rad/s) replaces the robot's own torque-speed envelope (the law's
 ``tau_lim(dq)``) for the episode. Each quantity is fixed (``delay=2``) or drawn uniformly at every
 reset from a range (``delay_range=(0, 2)``, integers inclusive for the delay). All are off by

@@ -66,7 +66,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             the episode is then truncated with ``info["diverged"] = True``.
         actuator: an actuator model between the law and the joints (:mod:`sb3_vic.envs.actuators`:
             command delay, motor strength, Coulomb and viscous friction, fixed or drawn at each
-            reset), e.g. ``{"delay": 1, "strength_range": (0.8, 1.2)}``; None: ideal.
+            reset), e.g. ``{"delay": 1, "strength_range": (0.8, 1.2)}``; ``"randomized"``: the robot's
+            :attr:`actuator_randomization` preset, for training; None: ideal.
         render_mode: ``None`` (DIRECT), ``"human"`` (GUI) or ``"rgb_array"`` (offscreen).
     """
 
@@ -87,6 +88,9 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     reality_gaps: ClassVar[dict[str, dict[str, Any]]] = {
         "delay 1 step": {"actuator": {"delay": 1}}, "delay 4 steps": {"actuator": {"delay": 4}},
         "motor 80 %": {"actuator": {"strength": 0.8}}}
+    #: ``actuator="randomized"`` (training under randomised actuators): ranges drawn at each reset
+    #: (:mod:`~sb3_vic.envs.actuators`); kept apart from :attr:`reality_gaps`, which test outside them
+    actuator_randomization: ClassVar[dict[str, Any]] = {}
     #: the learner ``python -m sb3_vic.train`` uses when ``--algo`` is left out (docs/training.md)
     default_algo: ClassVar[str] = "td3"
     #: the backend it uses when ``--backend`` is left out: ``"sb3"``, or ``"sbx"`` where SBX is installed
@@ -114,7 +118,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         decimation: int,
         episode_duration: float,
         divergence_velocity: float = 1000.0,
-        actuator: dict[str, Any] | None = None,
+        actuator: dict[str, Any] | str | None = None,
         render_mode: str | None = None,
     ) -> None:
         if render_mode == "human" and not HAS_DISPLAY:
@@ -130,6 +134,14 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         if not divergence_velocity > 0:
             raise ValueError(f"divergence_velocity must be > 0 rad/s, got {divergence_velocity!r}")
         self.divergence_velocity = float(divergence_velocity)
+        if isinstance(actuator, str):
+            if actuator != "randomized":
+                raise ValueError(f"actuator must be a dict such as {{'delay': 1, 'strength_range': (0.8, 1.2)}}, "
+                                 f"'randomized' (the robot's actuator_randomization preset) or None, got {actuator!r}")
+            if not self.actuator_randomization:
+                raise ValueError(f"actuator='randomized' draws from the robot's actuator_randomization preset, and "
+                                 f"{type(self).__name__} declares none")
+            actuator = self.actuator_randomization
         self.actuator_model = ActuatorModel(actuator)
         self.actuator = IDEAL_ACTUATOR  # this episode's, drawn at each reset
         self.q_low = np.asarray(q_low, dtype=np.float64)

@@ -96,7 +96,8 @@ class HopperEnv(ImpedanceEnv):
         impact_shape: ``"above_limit"``, ``"excess"`` or ``"over_passive"`` (above; the default
             chosen by the lowest landing ratio of three, docs/REPRODUCTION.md).
         divergence_velocity: joint speed (rad/s) taken as a diverged simulation (truncates).
-        actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`); None: ideal.
+        actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`);
+            ``"randomized"``: ``actuator_randomization``; None: ideal.
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
 
     Example:
@@ -128,6 +129,12 @@ class HopperEnv(ImpedanceEnv):
         "friction": {"actuator": {"coulomb": 0.05, "viscous": 0.005}},
         "all of them (delay 2 ms)": {"actuator": {"delay": 2, "strength": 0.9, "coulomb": 0.05, "viscous": 0.005}},
     }
+    #: ``actuator="randomized"``, per episode: a command delay of 0-3 ms (the ODRI master board's 1 kHz loop plus
+    #: up to two cycles of communication), motor strength +-10 % (the spread of torque constants that sim-to-real
+    #: practice randomises, as Isaac Lab's motor-strength randomisation does) and joint friction up to the reality
+    #: gap's (about 2 % of the 2.5 Nm motors); the reality gap's 4 ms delay and 80 % motor lie outside these
+    actuator_randomization = {"delay_range": (0, 3), "strength_range": (0.9, 1.1), "coulomb_range": (0.0, 0.05),
+                              "viscous_range": (0.0, 0.005)}
     #: the default command's median over seeds 20-22 (18-27 min) beside another training and the test suite, on
     #: this project's 2-core CPU machine (benchmarks/results/defaults_check/)
     default_run_minutes = {"sb3": 22.0}
@@ -153,7 +160,7 @@ class HopperEnv(ImpedanceEnv):
         height_reward: str = "per_step",
         impact_shape: str = "above_limit",
         divergence_velocity: float = 1000.0,
-        actuator: dict[str, Any] | None = None,
+        actuator: dict[str, Any] | str | None = None,
         render_mode: str | None = None,
     ) -> None:
         self.ground_range = ordered_pair("ground_range", ground_range, minimum=-np.inf)

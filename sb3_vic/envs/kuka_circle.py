@@ -182,7 +182,8 @@ class KukaCircleEnv(ImpedanceEnv):
         decimation: physics steps per env step.
         episode_duration: s.
         max_joint_velocity: the motors' no-load speed, rad/s, for a torque-speed envelope (None: none).
-        actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`); None: ideal.
+        actuator: delay, strength and friction of the actuators (:mod:`sb3_vic.envs.actuators`);
+            ``"randomized"``: ``actuator_randomization``; None: ideal.
         render_mode: ``None``, ``"human"`` or ``"rgb_array"``.
     """
 
@@ -219,6 +220,12 @@ class KukaCircleEnv(ImpedanceEnv):
         "friction": {"actuator": {"coulomb": 1.0, "viscous": 0.5}},
         "all of them (delay 4 ms)": {"actuator": {"delay": 2, "strength": 0.9, "coulomb": 1.0, "viscous": 0.5}},
     }
+    #: ``actuator="randomized"``, per episode: a command delay of 0-4 ms (0-2 physics steps: the FRI interface's
+    #: 1-5 ms cycle), motor strength +-10 % (common sim-to-real practice, as Isaac Lab's motor-strength
+    #: randomisation) and joint friction up to the reality gap's (about 1 % of the 100-176 Nm motors); the reality
+    #: gap's 10 ms delay and 80 % motor lie outside these
+    actuator_randomization = {"delay_range": (0, 2), "strength_range": (0.9, 1.1), "coulomb_range": (0.0, 1.0),
+                              "viscous_range": (0.0, 0.5)}
     #: drawing the circle with the target force, over the episode after the approach. ``circle_progress``
     #: asks for motion: without it a tool pressed still on one point of the circle counts as solved (2 of 5
     #: episodes of a nominal-map policy at 60k steps did, at 0.001-0.01 m/s); the scripted controller, whose
@@ -248,7 +255,7 @@ class KukaCircleEnv(ImpedanceEnv):
         force_sharpness_above: float | None = None,
         max_joint_velocity: float | None = None,
         divergence_velocity: float = 1000.0,
-        actuator: dict[str, Any] | None = None,
+        actuator: dict[str, Any] | str | None = None,
         tool: str = "flange",
         render_mode: str | None = None,
     ) -> None:
