@@ -138,18 +138,16 @@ def test_the_arms_reality_gap_runs_every_condition_of_the_robot(tmp_path):
 
 
 def test_report_solved_overrides_the_sweeps_threshold(tmp_path, capsys):
-    from sb3_vic.sweep import run_sweep
+    from test_sweep import fixture_sweep
 
-    sweep = {"out": str(tmp_path / "sweep"), "algo": "td3", "n_timesteps": 300, "seeds": [0, 1], "eval_freq": 150,
-             "eval_episodes": 1, "solved_threshold": 1e9,
-             "arms": [{"env": "sb3_vic/Hopper-FixedGain-v0", "env_kwargs": {"episode_duration": 0.3},
-                       "hyperparams": {"learning_starts": 100, "batch_size": 32}}]}
-    assert run_sweep(sweep, max_workers=2)["done"] == 2
-    report([str(tmp_path / "sweep")])
-    assert "| 0% |" in (tmp_path / "sweep" / "report" / "report.md").read_text()  # nothing reaches 1e9
-    report([str(tmp_path / "sweep"), "--solved=-1e9"])
-    text = (tmp_path / "sweep" / "report" / "report.md").read_text()
-    assert "solved (score >= -1e+09)" in text and "| 100% |" in text  # everything passes -1e9
+    root = fixture_sweep(tmp_path, {"A": [1.0, 2.0, 3.0, 10.0]})  # the sweep's threshold is 3
+    report([str(root)])
+    assert "solved (score >= 3)" in (root / "report" / "report.md").read_text()
+    assert "| 50% |" in (root / "report" / "report.md").read_text()  # 3 and 10 of 1, 2, 3 and 10
+    report([str(root), "--solved", "2"])
+    text = (root / "report" / "report.md").read_text()
+    assert "solved (score >= 2)" in text and "| 75% |" in text  # 2, 3 and 10
+    assert capsys.readouterr().out.strip().endswith(f"wrote {root / 'report'}")
 
 
 SWEEP = """out: {out}
