@@ -4,6 +4,9 @@ site_description: Variable impedance control for Stable-Baselines3
 docs_dir: docs
 site_dir: site
 strict: true
+# broken anchors fail the strict build too (MkDocs reports them at INFO by default)
+validation:
+  anchors: warn
 theme:
   name: material
   features: [navigation.sections, content.code.copy]
