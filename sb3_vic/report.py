@@ -258,7 +258,7 @@ def best_episode_figures(arms: dict[str, list[dict]], sweep_dir: Path, out: Path
     """The robot's episode figures of each arm's best trial (highest final score among those that saved
     their final episode): all arms in one under ``out``, each arm alone in ``out/<arm>/``; the files written."""
     from sb3_vic.evaluation import load_episode
-    from sb3_vic.registration import robot_class
+    from sb3_vic.registration import resolve_env_id, robot_class
     from sb3_vic.runs import folder_name, read_run_config
     from sb3_vic.sweep import FINAL_EPISODE
 
@@ -268,7 +268,7 @@ def best_episode_figures(arms: dict[str, list[dict]], sweep_dir: Path, out: Path
         if saved:
             trial = max(saved, key=lambda t: t["final"])
             run_dir = sweep_dir / "trials" / trial["trial"] / trial["run_dir"]
-            robot = robot_class(read_run_config(run_dir)["env_id"])
+            robot = robot_class(resolve_env_id(read_run_config(run_dir)["env_id"]))  # imports an outside robot's
             label = label.replace("\n", " ")
             best[label] = f"{label} (seed {trial['seed']})", load_episode(run_dir / FINAL_EPISODE, robot)
     if not best:

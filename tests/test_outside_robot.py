@@ -70,6 +70,10 @@ def test_an_outside_robot_trains_evaluates_exports_and_sweeps_through_the_clis(u
     ran = yaml.safe_load((trial / "attempt_1" / "config.yml").read_text())
     assert json.loads((trial / "result.json").read_text())["status"] == "done" and ran["env_id"] == ID
     assert ran["backend"] == ("sbx" if backend else "sb3")
+    reported = cli(user_folder, "report", "sweep")  # the report draws the robot's own figure of its best trial
+    assert reported.returncode == 0, reported.stderr
+    assert list((user_folder / "sweep" / "report" / "best_episodes").glob("*/plate_force.png")) or list(
+        (user_folder / "sweep" / "report" / "best_episodes").glob("*/scale_force.png"))
 
 
 def test_an_unknown_id_says_how_to_make_an_outside_robot_visible(user_folder):
