@@ -252,6 +252,9 @@ def start_ray(address: str | None, local_cpus: int) -> None:
     # the workers import what the driver can (an outside robot's MODULE of --env MODULE:ID, in the current folder)
     path = os.pathsep.join(filter(None, [os.getcwd(), os.environ.get("PYTHONPATH")]))
     runtime_env = {"env_vars": {"PYTHONPATH": path}}
+    # a local Ray's trials run at the priority of a plain training, not Ray's default lower one, under which two
+    # trainings beside a sweep starved its trials (a 300-step trial then took minutes); set it to override
+    os.environ.setdefault("RAY_worker_niceness", "0")
     if address:
         if address != "auto":
             check_reachable(address)
