@@ -42,10 +42,12 @@ import io
 import itertools
 import json
 import os
+import signal
 import socket
 import sys
 import tarfile
 import tempfile
+import threading
 import time
 import traceback
 from dataclasses import dataclass
@@ -336,13 +338,28 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
 
     running: dict[Any, tuple[Trial, int, int]] = {}
     console = Console()
+    # Ctrl-C sets a flag that the loop reads: as a KeyboardInterrupt it was swallowed when it came during ray.init
+    interrupted = threading.Event()
+    on_main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.getsignal(signal.SIGINT)
+    if on_main_thread:
+        signal.signal(signal.SIGINT, lambda *_: interrupted.set())
+
+    def stop_if_interrupted() -> None:
+        if interrupted.is_set():
+            raise KeyboardInterrupt
+
     try:  # from Ray's start on, Ctrl-C says what was kept
         start_ray(address, local_cpus)
+        if on_main_thread:  # in case Ray's start set a handler of its own
+            signal.signal(signal.SIGINT, lambda *_: interrupted.set())
+        stop_if_interrupted()
         for trial in pending:
             attempt = first_attempt(trial)
             running[submit(trial, attempt)] = (trial, attempt, 0)
         with Live(_progress(counts, running), refresh_per_second=2, transient=False, console=console) as live:
             while running:
+                stop_if_interrupted()
                 ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
                 for ref in ready:
                     trial, attempt, tries = running.pop(ref)
@@ -369,6 +386,8 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
               "run the same command again to resume", file=sys.stderr)
         raise
     finally:
+        if on_main_thread:
+            signal.signal(signal.SIGINT, signal.default_int_handler if previous is None else previous)
         if failures:
             with open(out / "failures.jsonl", "a") as log:
                 for record in failures:
