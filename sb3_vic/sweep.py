@@ -342,8 +342,12 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     interrupted = threading.Event()
     on_main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.getsignal(signal.SIGINT)
+
+    def on_sigint(signum: int, frame: Any) -> None:
+        interrupted.set()
+
     if on_main_thread:
-        signal.signal(signal.SIGINT, lambda *_: interrupted.set())
+        signal.signal(signal.SIGINT, on_sigint)
 
     def stop_if_interrupted() -> None:
         if interrupted.is_set():
@@ -352,7 +356,7 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     try:  # from Ray's start on, Ctrl-C says what was kept
         start_ray(address, local_cpus)
         if on_main_thread:  # in case Ray's start set a handler of its own
-            signal.signal(signal.SIGINT, lambda *_: interrupted.set())
+            signal.signal(signal.SIGINT, on_sigint)
         stop_if_interrupted()
         for trial in pending:
             attempt = first_attempt(trial)
