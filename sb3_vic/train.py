@@ -20,7 +20,7 @@ from pathlib import Path
 import gymnasium as gym
 import torch
 
-from sb3_vic import runs
+from sb3_vic import groups, runs
 from sb3_vic.algos import BACKENDS, default_algo, default_backend
 from sb3_vic.config import ALGOS, ConfigError, parse_key_values
 from sb3_vic.registration import resolve_env_id, robot_class, split_module
@@ -34,7 +34,11 @@ def build_parser() -> argparse.ArgumentParser:
                                       "that MODULE registers (docs/adding_a_robot.md)")
     parser.add_argument("--resume", metavar="RUN_DIR", help="continue a stopped or killed run from its checkpoint")
     parser.add_argument("--conf-file", help="rl_zoo3-style YAML (default: the packaged zoo_configs/<algo>.yml)")
-    parser.add_argument("--seed", type=int, default=0)
+    seeds = parser.add_mutually_exclusive_group()
+    seeds.add_argument("--seed", type=int, default=0)
+    seeds.add_argument("--seeds", nargs="+", metavar="SEED",
+                       help="train these seeds in one process, in lockstep (SBX's TD3, DDPG or SAC), each into its own "
+                            "run folder: e.g. --seeds 0 1 2 or --seeds 0-9 (docs/training.md)")
     parser.add_argument("-n", "--n-timesteps", type=int, help="overrides the config's n_timesteps")
     parser.add_argument("--env-kwargs", nargs="+", metavar="KEY:VALUE", help="env kwargs, e.g. kp:3.0")
     parser.add_argument("--hyperparams", nargs="+", metavar="KEY:VALUE", help="override hyperparameters")
@@ -63,6 +67,9 @@ def resolve_config(args: argparse.Namespace) -> tuple[dict, list[str]]:
     if algo is None:
         algo, reason = default_algo(env_id)
         notes.append(f"algo: {algo}, {reason}")
+    if backend is None and args.seeds:
+        backend = "sbx"
+        notes.append("backend: sbx, which --seeds trains on")
     if backend is None:
         backend, reason = default_backend(env_id)
         notes.append(f"backend: {backend}, {reason}")
@@ -91,12 +98,15 @@ def main(argv: list[str] | None = None) -> None:
     if args.checkpoint_freq == 0 or args.checkpoint_freq < -1:
         parser.error(f"--checkpoint-freq must be >= 1 env steps, or -1, got {args.checkpoint_freq}")
     try:
+        seeds = groups.parse_seeds(args.seeds) if args.seeds is not None else None
         if args.resume:
             run_dir = Path(args.resume)
             config = load_resumable(run_dir)
             notes = [f"algo: {config['algo']}, recorded in the run's config.yml"]
         else:
             config, notes = resolve_config(args)
+            if seeds is not None:
+                groups.check_groupable(config)
         gym.make(config["env_id"], **runs.env_kwargs_of(config)).close()  # fail early on bad env kwargs
         algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
     except (ConfigError, ValueError) as error:
@@ -111,6 +121,9 @@ def main(argv: list[str] | None = None) -> None:
     if args.num_threads > 0:
         torch.set_num_threads(args.num_threads)
     options = TrainOptions(args.eval_freq, args.eval_episodes, args.checkpoint_freq, not args.no_progress, args.device)
+    if seeds is not None or "group" in config:
+        train_seeds(config, seeds, args, options)
+        return
     while True:
         if not args.resume:
             run_dir = runs.next_run_dir(args.log_folder, config["algo"], config["env_id"])
@@ -125,6 +138,32 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(f"interrupted; checkpoint saved in {runs.latest_checkpoint(run_dir)}; continue with: "
                  f"python -m sb3_vic.train --resume {run_dir}")
     print(f"run saved in {run_dir}")
+
+
+def train_seeds(config: dict, seeds: list[int] | None, args: argparse.Namespace, options: TrainOptions) -> None:
+    """``--seeds``: a new group, one run folder a seed (``<env>_<n>``, ``<env>_<n+1>``, ...); or ``--resume`` of
+    a group's run folder, which continues every seed of its group that has a checkpoint."""
+    try:
+        if args.resume:
+            members, skipped = groups.resumable_members(Path(args.resume))
+            for line in skipped:
+                print(line, flush=True)
+            if not members:
+                sys.exit(f"sb3_vic.train: error: no seed of {args.resume}'s group is left to resume")
+        else:
+            first = runs.next_run_dir(args.log_folder, config["algo"], config["env_id"])
+            stem, n = first.name.rsplit("_", 1)
+            members = groups.group_runs(config, seeds, [first.parent / f"{stem}_{int(n) + i}"
+                                                        for i in range(len(seeds))])
+        print(f"training {len(members)} seeds in one process: " +
+              ", ".join(f"seed {c['seed']} in {d}" for c, d in members), flush=True)
+        finished = groups.train_group(members, options, resume=bool(args.resume))
+    except (ConfigError, runs.RunFolderTaken) as error:
+        sys.exit(f"sb3_vic.train: error: {error}")
+    if not finished:
+        sys.exit(f"interrupted; each seed saved a checkpoint; continue the group with: "
+                 f"python -m sb3_vic.train --resume {members[0][1]}")
+    print("runs saved in " + ", ".join(str(run_dir) for _, run_dir in members))
 
 
 if __name__ == "__main__":

@@ -12,8 +12,8 @@ from __future__ import annotations
 import inspect
 import signal
 import threading
-from collections.abc import Callable
-from contextlib import closing
+from collections.abc import Callable, Iterator
+from contextlib import ExitStack, closing, contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -232,8 +232,12 @@ class PeriodicCheckpoint(BaseCallback):
         super().__init__()
         self.run_dir, self.every = run_dir, every
 
+    def due(self) -> bool:
+        """Whether this env step passes a multiple of ``every`` (the model's step count already includes it)."""
+        return self.model.num_timesteps // self.every > (self.model.num_timesteps - self.model.n_envs) // self.every
+
     def _on_step(self) -> bool:
-        if self.num_timesteps // self.every > (self.num_timesteps - self.training_env.num_envs) // self.every:
+        if self.due():
             save_checkpoint(self.model, self.run_dir)
         return True
 
@@ -260,16 +264,71 @@ def train(config: dict[str, Any], run_dir: Path, options: TrainOptions = TrainOp
     saved a checkpoint that ``resume=True`` continues from. A new run raises
     :class:`~sb3_vic.runs.RunFolderTaken`, before writing anything, if ``run_dir`` already holds a run.
     """
-    n_envs = int(config["hyperparams"].get("n_envs", 1))
-    with closing(make_envs(config, config["seed"], n_envs)) as env, \
-            closing(make_envs(config, config["seed"] + 1000, 1)) as eval_env:  # closed on errors too
-        return _learn(config, run_dir, env, eval_env, options, resume)
+    with ExitStack() as stack:  # the envs are closed on errors too
+        run = open_run(config, run_dir, options, resume, stack)
+        with stopping_on_signals([run.stop]):
+            run.model.learn(run.steps_left, callback=run.callback, progress_bar=options.progress_bar,
+                            reset_num_timesteps=not run.resumed)
+        return run.finish()
 
 
-def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv, options: TrainOptions,
-           resume: bool) -> bool:
-    """:func:`train`'s work, on its envs."""
+@dataclass
+class OpenRun:
+    """A run folder's model and callbacks, ready for ``learn``: what :func:`train` and a seed of
+    :func:`sb3_vic.groups.train_group` share."""
+
+    config: dict[str, Any]
+    run_dir: Path
+    model: BaseAlgorithm
+    callback: CallbackList
+    stop: StopOnSignal
+    resumed: bool
+
+    @property
+    def steps_left(self) -> int:
+        return int(self.config["hyperparams"]["n_timesteps"]) - self.model.num_timesteps
+
+    def finish(self) -> bool:
+        """Save the final model (and normalisation statistics) if the run reached its budget, else a
+        checkpoint; True when it reached its budget."""
+        finished = self.stop.signal is None
+        env = self.model.get_env()
+        if finished:
+            runs.atomic_save(self.run_dir / "final_model.zip", self.model.save)
+            if isinstance(env, VecNormalize):
+                runs.atomic_save(self.run_dir / "vecnormalize.pkl", lambda p: env.save(str(p)))
+        else:
+            save_checkpoint(self.model, self.run_dir)
+        return finished
+
+
+@contextmanager
+def stopping_on_signals(stops: list[StopOnSignal]) -> Iterator[None]:
+    """SIGINT and SIGTERM set every ``stops``' signal (each run then ends at its next env step); the
+    handlers before are restored after. Only the main thread may set handlers: elsewhere, nothing is set."""
+    def handle(signum: int, frame: Any) -> None:
+        for stop in stops:
+            stop.handle(signum, frame)
+
+    previous = {}
+    if threading.current_thread() is threading.main_thread():
+        previous = {sig: signal.signal(sig, handle) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
+def open_run(config: dict[str, Any], run_dir: Path, options: TrainOptions, resume: bool,
+             stack: ExitStack) -> OpenRun:
+    """The model of ``run_dir`` (new, or loaded from its latest checkpoint with ``resume``) on its envs,
+    which ``stack`` closes, with its logger and callbacks: evaluation, impedance logging and figures,
+    periodic checkpoints and the stop on a signal."""
     hyperparams = config["hyperparams"]
+    n_envs = int(hyperparams.get("n_envs", 1))
+    env = stack.enter_context(closing(make_envs(config, config["seed"], n_envs)))
+    eval_env = stack.enter_context(closing(make_envs(config, config["seed"] + 1000, 1)))
     checkpoint = runs.latest_checkpoint(run_dir) if resume else None
     if resume and checkpoint is None:
         raise ConfigError(f"{run_dir} has no checkpoint to resume from")
@@ -316,23 +375,7 @@ def _learn(config: dict[str, Any], run_dir: Path, env: VecEnv, eval_env: VecEnv,
         callbacks.append(evaluation)
     if options.checkpoint_freq > 0:  # after the evaluation: a checkpoint holds the evaluations up to its step
         callbacks.append(PeriodicCheckpoint(run_dir, options.checkpoint_freq))
-    previous = {}
-    if threading.current_thread() is threading.main_thread():  # only the main thread may set signal handlers
-        previous = {sig: signal.signal(sig, stop.handle) for sig in (signal.SIGINT, signal.SIGTERM)}
-    try:
-        model.learn(int(hyperparams["n_timesteps"]) - model.num_timesteps, callback=CallbackList(callbacks),
-                    progress_bar=options.progress_bar, reset_num_timesteps=checkpoint is None)
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-    finished = stop.signal is None
-    if finished:
-        runs.atomic_save(run_dir / "final_model.zip", model.save)
-        if isinstance(env, VecNormalize):
-            runs.atomic_save(run_dir / "vecnormalize.pkl", lambda p: env.save(str(p)))
-    else:
-        save_checkpoint(model, run_dir)
-    return finished
+    return OpenRun(config, run_dir, model, CallbackList(callbacks), stop, checkpoint is not None)
 
 
 def _restore_evaluations(callback: EvalCallback, path: Path, up_to: int) -> None:
