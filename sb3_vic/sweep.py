@@ -10,6 +10,8 @@ A sweep config is YAML::
     eval_freq: 5000                     # optional: evaluation every N steps (default 10000)
     eval_episodes: 5                    # optional
     solved_threshold: 100               # optional: the report's "solved" score
+    seeds_per_process: 5                # optional (SBX's td3, ddpg, sac): an arm's trials train K seeds a
+                                        # process, in lockstep (sb3_vic.groups); default 1
     arms:
       - env: sb3_vic/Hopper-Torque-v0
       - env: sb3_vic/Hopper-FixedGain-v0
@@ -124,9 +126,19 @@ def load_sweep(path: Path) -> dict[str, Any]:
                                   f"of values, one per seed (seed s takes value s mod its length), got {value!r}")
     if sweep.get("backend", "sb3") not in BACKENDS:
         raise ConfigError(f"{path}: backend must be one of {', '.join(BACKENDS)}, got {sweep['backend']!r}")
-    for key, minimum in (("eval_freq", -1), ("eval_episodes", 1)):
+    for key, minimum in (("eval_freq", -1), ("eval_episodes", 1), ("seeds_per_process", 1)):
         if key in sweep and not (is_int(sweep[key]) and sweep[key] >= minimum):
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {sweep[key]!r}")
+    if int(sweep.get("seeds_per_process", 1)) > 1:
+        from sb3_vic.groups import GROUPABLE
+
+        algos = sweep.get("algo", "td3")
+        for algo in algos if isinstance(algos, list) else [algos]:
+            if (algo, sweep.get("backend", "sb3")) not in GROUPABLE:
+                can = ", ".join(f"{a} on {b}" for a, b in GROUPABLE)
+                raise ConfigError(f"{path}: seeds_per_process {sweep['seeds_per_process']} groups seeds of SBX's "
+                                  f"learners only ({can}), not {algo} on {sweep.get('backend', 'sb3')}: set "
+                                  "backend: sbx, or drop seeds_per_process")
     return sweep
 
 
@@ -185,37 +197,67 @@ def run_trial(trial: Trial, config: dict[str, Any], attempt: int, eval_freq: int
     (status ``done`` or ``failed``, the node it ran on) with ``files``, the run folder as a
     gzipped tar, which the driver unpacks into the sweep's out folder: no filesystem needs to be
     shared between the nodes."""
+    return run_group([trial], [config], [attempt], eval_freq, eval_episodes, threads)[0]
+
+
+def run_group(trials: list[Trial], configs: list[dict[str, Any]], attempts: list[int], eval_freq: int,
+              eval_episodes: int, threads: int) -> list[dict[str, Any]]:
+    """:func:`run_trial` of each of ``trials``; two or more train in one process, in lockstep
+    (:func:`sb3_vic.groups.train_group`), and record the group in their config (``group: {seeds, trials}``)
+    and record. A group that raises fails every one of its trials, with the error."""
     import ray
     import torch
 
-    from sb3_vic.evaluation import episode_metrics, evaluate_model, save_episode, summary
     from sb3_vic.training import TrainOptions, train
 
     torch.set_num_threads(threads)
-    record = {"trial": trial.name, "arm": trial.arm, "seed": trial.seed, "attempt": attempt,
-              "run_dir": f"attempt_{attempt}", "node": ray.get_runtime_context().get_node_id(),
-              "host": socket.gethostname()}
+    node, host = ray.get_runtime_context().get_node_id(), socket.gethostname()
+    records = [{"trial": t.name, "arm": t.arm, "seed": t.seed, "attempt": a, "run_dir": f"attempt_{a}",
+                "node": node, "host": host} for t, a in zip(trials, attempts)]
+    if len(trials) > 1:
+        group = {"seeds": [t.seed for t in trials], "trials": [t.name for t in trials]}
+        configs = [{**config, "group": group} for config in configs]
+        for record in records:
+            record["group"] = group["trials"]
     start = time.time()
+    options = TrainOptions(eval_freq, eval_episodes, checkpoint_freq=-1, progress_bar=False, device="cpu")
     with tempfile.TemporaryDirectory() as tmp:
-        run_dir = Path(tmp) / record["run_dir"]
-        run_dir.mkdir()
+        run_dirs = [Path(tmp) / t.name / r["run_dir"] for t, r in zip(trials, records)]
+        for run_dir in run_dirs:
+            run_dir.mkdir(parents=True)
         try:
-            train(config, run_dir, TrainOptions(eval_freq, eval_episodes, checkpoint_freq=-1, progress_bar=False,
-                                                device="cpu"))
-            seeds = list(range(FINAL_SEED, FINAL_SEED + eval_episodes))
-            model = run_dir / "final_model.zip"
-            _, episodes = evaluate_model(model, None, {}, seeds)
-            save_episode(run_dir / FINAL_EPISODE, episodes[0])
-            record.update(status="done", final_metrics=summary([episode_metrics(episode) for episode in episodes]),
-                          robustness=robustness(model, seeds))
+            if len(trials) > 1:
+                from sb3_vic.groups import train_group
+
+                train_group(list(zip(configs, run_dirs)), options)
+            else:
+                train(configs[0], run_dirs[0], options)
+            for record, run_dir in zip(records, run_dirs):
+                record.update(status="done", **_final_measurement(run_dir, eval_episodes))
         except Exception as error:  # a crashing trial is recorded, never fatal to the sweep
-            (run_dir / "error.txt").write_text(traceback.format_exc())
-            record.update(status="failed", error=f"{type(error).__name__}: {error}")
-        record["seconds"] = time.time() - start
-        buffer = io.BytesIO()
-        with tarfile.open(fileobj=buffer, mode="w:gz") as tar:
-            tar.add(run_dir, arcname=record["run_dir"])
-    return {**record, "files": buffer.getvalue()}
+            for record, run_dir in zip(records, run_dirs):
+                (run_dir / "error.txt").write_text(traceback.format_exc())
+                record.update(status="failed", error=f"{type(error).__name__}: {error}")
+        seconds = time.time() - start
+        for record, run_dir in zip(records, run_dirs):
+            record["seconds"] = seconds
+            buffer = io.BytesIO()
+            with tarfile.open(fileobj=buffer, mode="w:gz") as tar:
+                tar.add(run_dir, arcname=record["run_dir"])
+            record["files"] = buffer.getvalue()
+    return records
+
+
+def _final_measurement(run_dir: Path, eval_episodes: int) -> dict[str, Any]:
+    """The final model's metrics and robustness on the final seeds, with its first episode saved."""
+    from sb3_vic.evaluation import episode_metrics, evaluate_model, save_episode, summary
+
+    seeds = list(range(FINAL_SEED, FINAL_SEED + eval_episodes))
+    model = run_dir / "final_model.zip"
+    _, episodes = evaluate_model(model, None, {}, seeds)
+    save_episode(run_dir / FINAL_EPISODE, episodes[0])
+    return {"final_metrics": summary([episode_metrics(episode) for episode in episodes]),
+            "robustness": robustness(model, seeds)}
 
 
 def store_trial(record: dict[str, Any], folder: Path) -> dict[str, Any]:
@@ -323,20 +365,20 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0, "running": 0}
     if not pending:
         return counts
-    # a trial whose worker or node dies is re-run by Ray itself (max_retries), one that raises by the loop below
-    remote = ray.remote(num_cpus=cpus_per_trial, max_retries=retries)(run_trial)
+    # a process whose worker or node dies is re-run by Ray itself (max_retries), one that raises by the loop below
+    remote = ray.remote(num_cpus=cpus_per_trial, max_retries=retries)(run_group)
     threads = max(int(cpus_per_trial), 1)
     eval_freq, eval_episodes = int(sweep.get("eval_freq", 10000)), int(sweep.get("eval_episodes", 5))
     failures: list[dict[str, Any]] = []
 
-    def submit(trial: Trial, attempt: int) -> Any:
-        return remote.remote(trial, configs[trial.name], attempt, eval_freq, eval_episodes, threads)
+    def submit(unit: list[Trial], attempts: list[int]) -> Any:
+        return remote.remote(unit, [configs[t.name] for t in unit], attempts, eval_freq, eval_episodes, threads)
 
     def first_attempt(trial: Trial) -> int:
         folder = out / "trials" / trial.name
         return 1 + sum(1 for _ in folder.glob("attempt_*")) if folder.exists() else 1
 
-    running: dict[Any, tuple[Trial, int, int]] = {}
+    running: dict[Any, tuple[list[Trial], list[int], int]] = {}  # a process: its trials, their attempts, its tries
     console = Console()
     # Ctrl-C sets a flag that the loop reads: as a KeyboardInterrupt it was swallowed when it came during ray.init
     interrupted = threading.Event()
@@ -358,28 +400,29 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
         if on_main_thread:  # in case Ray's start set a handler of its own
             signal.signal(signal.SIGINT, on_sigint)
         stop_if_interrupted()
-        for trial in pending:
-            attempt = first_attempt(trial)
-            running[submit(trial, attempt)] = (trial, attempt, 0)
+        for unit in processes(pending, int(sweep.get("seeds_per_process", 1))):
+            attempts = [first_attempt(trial) for trial in unit]
+            running[submit(unit, attempts)] = (unit, attempts, 0)
         with Live(_progress(counts, running), refresh_per_second=2, transient=False, console=console) as live:
             while running:
                 stop_if_interrupted()
                 ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
                 for ref in ready:
-                    trial, attempt, tries = running.pop(ref)
+                    unit, attempts, tries = running.pop(ref)
                     try:
-                        record = store_trial(ray.get(ref), out / "trials" / trial.name)
+                        records = [store_trial(record, out / "trials" / record["trial"]) for record in ray.get(ref)]
                     except ray.exceptions.RayError as error:  # the worker or its node died: nothing came back
-                        record = {"trial": trial.name, "arm": trial.arm, "seed": trial.seed, "attempt": attempt,
-                                  "status": "failed", "error": f"{type(error).__name__}: {error}"[:2000]}
-                    if record["status"] == "done":
-                        counts["done"] += 1
-                    elif tries < retries:
-                        failures.append(record)
-                        running[submit(trial, attempt + 1)] = (trial, attempt + 1, tries + 1)
+                        records = [{"trial": t.name, "arm": t.arm, "seed": t.seed, "attempt": a, "status": "failed",
+                                    "error": f"{type(error).__name__}: {error}"[:2000]} for t, a in zip(unit, attempts)]
+                    counts["done"] += sum(record["status"] == "done" for record in records)
+                    failed = [(t, a, r) for t, a, r in zip(unit, attempts, records) if r["status"] != "done"]
+                    failures += [record for _, _, record in failed]
+                    if failed and tries < retries:  # the failed trials of a group run again as a group
+                        again = [t for t, _, _ in failed]
+                        running[submit(again, [a + 1 for _, a, _ in failed])] = (again, [a + 1 for _, a, _ in failed],
+                                                                                  tries + 1)
                     else:
-                        failures.append(record)
-                        counts["failed"] += 1
+                        counts["failed"] += len(failed)
                 live.update(_progress(counts, running))
         if not console.is_terminal:  # rich leaves the table's last line open when it does not refresh in place
             console.line()
@@ -400,11 +443,22 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     return counts
 
 
-def _progress(counts: dict[str, int], running: dict[Any, tuple[Trial, int, int]]) -> Table:
+def processes(trials: list[Trial], per_process: int) -> list[list[Trial]]:
+    """``trials`` as the processes that train them: each alone, or, with ``per_process`` K > 1, the trials of
+    an arm (the same label and hyperparameters) K at a time, in the order their first trial is listed."""
+    by_arm: dict[str, list[Trial]] = {}
+    for trial in trials:
+        by_arm.setdefault(trial.arm + json.dumps(trial.hyperparams, sort_keys=True, default=str), []).append(trial)
+    units = [arm[i:i + per_process] for arm in by_arm.values() for i in range(0, len(arm), per_process)]
+    return sorted(units, key=lambda unit: trials.index(unit[0]))
+
+
+def _progress(counts: dict[str, int], running: dict[Any, tuple[list[Trial], list[int], int]]) -> Table:
     table = Table(title="sweep")
     for column in ("total", "skipped (finished before)", "done", "running or queued", "failed"):
         table.add_column(column, justify="right")
-    table.add_row(str(counts["total"]), str(counts["skipped"]), str(counts["done"]), str(len(running)),
+    table.add_row(str(counts["total"]), str(counts["skipped"]), str(counts["done"]),
+                  str(sum(len(unit) for unit, _, _ in running.values())),
                   str(counts["failed"]))
     return table
 

@@ -1,6 +1,7 @@
 """Several seeds in one process (sb3_vic.groups): the same updates as SBX's own, the same learning as a seed
 trained alone, the same files as a single run, resume after Ctrl-C and kill -9, and one-line refusals."""
 
+import json
 import pickle
 import signal
 import subprocess
@@ -9,6 +10,7 @@ import sys
 import jax
 import numpy as np
 import pytest
+import yaml
 from conftest import default_sigint
 from test_robustness import wait_until
 
@@ -199,3 +201,50 @@ def test_the_replay_estimate_is_what_sb3_allocates():
     allocated = sum(getattr(buffer, name).nbytes for name in ("observations", "next_observations", "actions",
                                                               "rewards", "dones", "timeouts"))
     assert groups.replay_bytes_estimate(config) == allocated
+
+
+def group_sweep(tmp_path, env_kwargs, seeds):
+    return {"out": str(tmp_path / "sweep"), "algo": "td3", "backend": "sbx", "n_timesteps": 300, "seeds": seeds,
+            "eval_freq": 150, "eval_episodes": 1, "seeds_per_process": 2,
+            "arms": [{"env": "sb3_vic/Hopper-FixedGain-v0", "env_kwargs": {**env_kwargs, "episode_duration": 0.5},
+                      "hyperparams": {"learning_starts": LEARNING_STARTS, "batch_size": 32}}]}
+
+
+def test_a_sweep_trains_an_arms_seeds_in_groups_and_resumes_and_reports_them_as_any(tmp_path):
+    pytest.importorskip("ray")
+    from sb3_vic.report import report
+    from sb3_vic.sweep import expand, processes, run_sweep
+
+    sweep = group_sweep(tmp_path, {"kp": 5.0}, [0, 1, 2])
+    assert run_sweep(sweep, max_workers=2) == {"total": 3, "skipped": 0, "done": 3, "failed": 0, "running": 0}
+    trials = sorted((tmp_path / "sweep" / "trials").iterdir())
+    results = [json.loads((trial / "result.json").read_text()) for trial in trials]
+    assert [r["seed"] for r in results] == [0, 1, 2]
+    assert results[0]["group"] == results[1]["group"] == [trials[0].name, trials[1].name]  # seeds 0-1 together
+    assert "group" not in results[2]  # seed 2 trained alone: 3 seeds, 2 a process
+    config = read_run_config(trials[0] / "attempt_1")
+    assert config["group"] == {"seeds": [0, 1], "trials": [trials[0].name, trials[1].name]}
+    assert run_sweep(sweep, max_workers=2)["skipped"] == 3  # resume skips them
+    stats = json.loads((report(tmp_path / "sweep") / "stats.json").read_text())
+    assert [arm["n"] for arm in stats["arms"]] == [3]  # the report reads the three folders as any
+    assert [len(unit) for unit in processes(expand(sweep), 2)] == [2, 1]
+
+
+def test_a_group_that_fails_fails_each_of_its_trials_and_is_retried_as_a_group(tmp_path):
+    pytest.importorskip("ray")
+    from sb3_vic.sweep import run_sweep
+
+    counts = run_sweep(group_sweep(tmp_path, {"kp": -1.0}, [0, 1]), max_workers=2)
+    assert counts["done"] == 0 and counts["failed"] == 2
+    failures = [json.loads(line) for line in (tmp_path / "sweep" / "failures.jsonl").read_text().splitlines()]
+    assert sorted((f["seed"], f["attempt"]) for f in failures) == [(0, 1), (0, 2), (1, 1), (1, 2)]
+    assert all("kp must be finite and > 0" in f["error"] for f in failures)
+
+
+def test_seeds_per_process_is_refused_for_a_learner_that_cannot_group(tmp_path):
+    from sb3_vic.sweep import load_sweep
+
+    path = tmp_path / "sweep.yml"
+    path.write_text(yaml.safe_dump({**group_sweep(tmp_path, {}, [0, 1]), "backend": "sb3"}))
+    with pytest.raises(ConfigError, match="seeds_per_process 2 groups seeds of SBX's learners only .*not td3 on sb3"):
+        load_sweep(path)
