@@ -436,6 +436,14 @@ def resumable_members(run_dir: Path) -> tuple[list[tuple[dict[str, Any], Path]],
     return members, notes
 
 
+def check_group_fits(config: dict[str, Any], n_seeds: int) -> None:
+    """ConfigError unless ``config``'s learner groups and ``n_seeds`` of its replay buffers fit in memory."""
+    import psutil
+
+    check_groupable(config)
+    check_memory(replay_bytes_estimate(config), n_seeds, psutil.virtual_memory().available)
+
+
 def train_group(members: list[tuple[dict[str, Any], Path]], options: Any, resume: bool = False) -> bool:
     """Train (or, with ``resume``, continue from their checkpoints) the seeds ``members`` give as
     ``(config, run folder)``, in one process and in lockstep (:func:`learn_in_lockstep`).
@@ -443,14 +451,10 @@ def train_group(members: list[tuple[dict[str, Any], Path]], options: Any, resume
     Returns True when every seed ran to its budget; False when a signal stopped them, after each saved
     a checkpoint. ConfigError, before anything is written, for a learner that cannot group or a group
     whose replay buffers would not fit in memory."""
-    import psutil
-
     from sb3_vic.training import open_run, stopping_on_signals
 
-    for config, _ in members:
-        check_groupable(config)
     if not resume:
-        check_memory(replay_bytes_estimate(members[0][0]), len(members), psutil.virtual_memory().available)
+        check_group_fits(members[0][0], len(members))
     with ExitStack() as stack:
         opened, lockstep = [], []
         for config, run_dir in members:

@@ -101,6 +101,23 @@ def next_run_dir(log_folder: str | Path, algo: str, env_id: str) -> Path:
     return parent / f"{name}_{max(taken, default=0) + 1}"
 
 
+def reserve_run_dirs(log_folder: str | Path, algo: str, env_id: str, n: int) -> list[Path]:
+    """``n`` consecutive new run folders (``<env>_<m>`` to ``<env>_<m+n-1>``), created empty and exclusively, so
+    that a group started at the same moment into the same log folder takes the next ones."""
+    while True:
+        first = next_run_dir(log_folder, algo, env_id)
+        stem, m = first.name.rsplit("_", 1)
+        folders, made = [first.parent / f"{stem}_{int(m) + i}" for i in range(n)], []
+        try:
+            for folder in folders:
+                folder.mkdir(parents=True)
+                made.append(folder)
+            return folders
+        except FileExistsError:
+            for folder in made:
+                folder.rmdir()
+
+
 def checkpoints(run_dir: Path) -> list[tuple[int, Path]]:
     """The complete checkpoints of ``run_dir`` as ``(env steps, folder)``, oldest first."""
     found = []

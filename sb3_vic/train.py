@@ -143,6 +143,7 @@ def main(argv: list[str] | None = None) -> None:
 def train_seeds(config: dict, seeds: list[int] | None, args: argparse.Namespace, options: TrainOptions) -> None:
     """``--seeds``: a new group, one run folder a seed (``<env>_<n>``, ``<env>_<n+1>``, ...); or ``--resume`` of
     a group's run folder, which continues every seed of its group that has a checkpoint."""
+    reserved: list[Path] = []
     try:
         if args.resume:
             members, skipped = groups.resumable_members(Path(args.resume))
@@ -151,14 +152,16 @@ def train_seeds(config: dict, seeds: list[int] | None, args: argparse.Namespace,
             if not members:
                 sys.exit(f"sb3_vic.train: error: no seed of {args.resume}'s group is left to resume")
         else:
-            first = runs.next_run_dir(args.log_folder, config["algo"], config["env_id"])
-            stem, n = first.name.rsplit("_", 1)
-            members = groups.group_runs(config, seeds, [first.parent / f"{stem}_{int(n) + i}"
-                                                        for i in range(len(seeds))])
+            groups.check_group_fits(config, len(seeds))
+            reserved = runs.reserve_run_dirs(args.log_folder, config["algo"], config["env_id"], len(seeds))
+            members = groups.group_runs(config, seeds, reserved)
         print(f"training {len(members)} seeds in one process: " +
               ", ".join(f"seed {c['seed']} in {d}" for c, d in members), flush=True)
         finished = groups.train_group(members, options, resume=bool(args.resume))
-    except (ConfigError, runs.RunFolderTaken) as error:
+    except ConfigError as error:
+        for folder in reserved:  # a model that did not build leaves no empty run folders
+            if folder.is_dir() and not any(folder.iterdir()):
+                folder.rmdir()
         sys.exit(f"sb3_vic.train: error: {error}")
     if not finished:
         sys.exit(f"interrupted; each seed saved a checkpoint; continue the group with: "
