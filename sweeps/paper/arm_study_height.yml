@@ -16,6 +16,14 @@
 # so that one report compares variable gain with both fixed gains on the same seeds. Its seeds 0 and 1 are
 # arm_fixed_kp's trials, copied (the same config, which the sweep checks when it resumes), so they chose the
 # gain too; seeds 2-4 are new. About 38 minutes a trial, two side by side.
+# Extension (issue 43, point 5), written on 2026-12-18 before any of its trials ran: variable gain and the 0.3x
+# fixed gain from 5 to 10 seeds (seeds 5-9, circles 5, 0, 1, 2, 3), trained in groups of 5 seeds
+# (seeds_per_process, which leaves the 20 finished single-seed trials as they are), about 35 minutes for the
+# two groups side by side. The verdict it can change: today P(0.3x fixed > variable) = 0.12 [0.00, 0.40] at 5
+# seeds, so "variable gain wins under height uncertainty" holds only against the wide interval of 5 seeds. At
+# 10 seeds it is restated with its CI: variable gain wins if the CI lies below 0.5, "no difference shown" if it
+# contains 0.5, fixed gain wins if it lies above. The grouped seeds are pooled with the single ones (the same
+# learner, backend and budget; only the grouping differs, checked by sweeps/paper/hopper_groups_check.yml).
 out: sweeps/results/arm_study_height
 algo: sac
 backend: sbx
@@ -23,6 +31,7 @@ n_timesteps: 300000
 seeds: [0, 1, 2, 3, 4]
 eval_freq: 10000
 eval_episodes: 5
+seeds_per_process: 5
 arms:
   - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: &circles {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}, seeds: [0]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *circles, seeds: [0]}
@@ -44,3 +53,13 @@ arms:
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [2]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [3]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [4]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [5]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [5]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [6]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [6]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [7]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [7]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [8]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [8]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [9]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [9]}
