@@ -93,3 +93,28 @@ def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_a
     changed = load_tune_config(write(tmp_path, two_arms.replace("trials: 2", "trials: 3")))
     with pytest.raises(ConfigError, match="holds a tuning with another search"):
         run_tuning(changed)
+
+
+def test_a_failed_trial_is_recorded_the_best_comes_from_the_others_and_an_arm_that_only_fails_is_an_error(
+        tmp_path):
+    """A net of -1 units cannot be built (torch refuses a negative size): Optuna's seeded search (seed 0) draws
+    it for the third trial, which fails; the packaged point and the second trial finish."""
+    out = tmp_path / "out"
+    text = CONFIG.format(out=out).replace("trials: 2", "trials: 3").replace(
+        "{choice: [[16, 16], [64, 64], [128, 128]]}", "{choice: [[128, 128], [-1]]}").replace(
+        "  learning_starts: {choice: [100, 5000]}\n", "")
+    tuning = load_tune_config(write(tmp_path, text))
+    tuned = yaml.safe_load(run_tuning(tuning).read_text())
+    trials = yaml.safe_load((out / "tuning.yml").read_text())["results"]["Hopper-FixedGain-v0"]
+    failed = [t for t in trials if t["score"] != t["score"]]  # NaN: no score
+    assert len(trials) == 3 and len(failed) == 1
+    assert failed[0]["params"]["net_arch"] == "[-1]" and failed[0]["env_steps"] == 0 and failed[0]["error"]
+    assert trials[-1]["trial"] == failed[0]["trial"]  # ranked last
+    assert tuned["sb3_vic/Hopper-FixedGain-v0"]["policy_kwargs"] == "dict(net_arch=[128, 128])"  # from a finished one
+    assert "| [-1] | 0 | failed |" in (out / "tuning.md").read_text()
+
+    only_failing = text.replace("[[128, 128], [-1]]", "[[-1], [-2]]").replace(str(out), str(tmp_path / "out2"))
+    with pytest.raises(SystemExit) as stop:
+        main([str(write(tmp_path, only_failing)), "--workers", "2"])
+    assert str(stop.value).startswith("sb3_vic.tune: error: every trial of Hopper-FixedGain-v0 failed: see ")
+    assert "\n" not in str(stop.value)
