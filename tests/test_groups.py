@@ -83,7 +83,8 @@ def test_a_seed_in_a_group_follows_the_seed_trained_alone(tmp_path, algo):
     the batched matrix products of jax.vmap round differently from one seed's (1e-7 after one update),
     and the hopper's contacts then amplify any difference, as they would any change of float order."""
     n = LEARNING_STARTS + 20
-    options = TrainOptions(eval_freq=-1, checkpoint_freq=n, progress_bar=False, device="cpu")
+    # one evaluation, at the last step: its best_model.zip shows the states the group wrote back before it
+    options = TrainOptions(eval_freq=n, eval_episodes=1, checkpoint_freq=n, progress_bar=False, device="cpu")
     members = groups.group_runs(config_of(algo, 0, n), [0, 1], [tmp_path / "g0", tmp_path / "g1"])
     assert groups.train_group(members, options)
     assert train(config_of(algo, 1, n), tmp_path / "alone", options)
@@ -102,6 +103,9 @@ def test_a_seed_in_a_group_follows_the_seed_trained_alone(tmp_path, algo):
     assert grouped_model.num_timesteps == alone_model.num_timesteps == n
     assert max_difference(grouped_model.policy.actor_state.params, alone_model.policy.actor_state.params) < 1e-5
     assert max_difference(grouped_model.policy.qf_state.params, alone_model.policy.qf_state.params) < 1e-5
+    grouped_best, alone_best = cls.load(tmp_path / "g1" / "best_model.zip"), cls.load(tmp_path / "alone" /
+                                                                                       "best_model.zip")
+    assert max_difference(grouped_best.policy.actor_state.params, alone_best.policy.actor_state.params) < 1e-5
 
 
 def cli(*args: str, **kwargs) -> subprocess.CompletedProcess:
