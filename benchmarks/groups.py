@@ -114,6 +114,13 @@ def main() -> None:
     learning = max(args.steps - learning_starts, 0) / args.steps  # the share of steps that act and update
     parts = {name: seconds * (learning if "group" in name else 1.0) for name, seconds in parts.items()}
     per_seed_step = grouped_s / (per_group * args.steps)  # each group process has a core of its own
+    import psutil
+
+    from sb3_vic.groups import MEMORY_SHARE, replay_bytes_estimate
+
+    per_seed_buffer = replay_bytes_estimate(run_config(algo, env_id, 0, None, {}, {}, "sbx"))
+    available = psutil.virtual_memory().available
+    max_k = int(available * MEMORY_SHARE // per_seed_buffer)
     rest = per_seed_step - sum(parts.values())
     parts["the rest: SB3's collect_rollouts, callbacks, replay buffer and sampling, Python; start-up (model build, "
           "JIT compilation) and the final evaluation"] = rest
@@ -136,8 +143,9 @@ def main() -> None:
         f"{learning:.0%} of steps past learning_starts {learning_starts}):", "",
         "| part | ms per seed-step | share |", "|---|---|---|", *rows, "",
         f"Peak memory of a group process of {per_group} seeds: {max(peaks) / 2**20:.2f} GiB "
-        "(the replay buffers fill only as far as the run goes; `sb3_vic.groups.check_memory` refuses a group "
-        "whose full buffers would not fit).", ""]
+        "(the replay buffers fill only as far as the run goes). A full replay buffer of this entry takes "
+        f"{per_seed_buffer / 2**20:.0f} MiB a seed, so `sb3_vic.groups.check_memory` lets a group grow to "
+        f"{max_k} seeds here ({available / 2**30:.1f} GiB available, {MEMORY_SHARE:.0%} of it usable).", ""]
     OUT.mkdir(exist_ok=True)
     (OUT / f"groups_{args.task}.md").write_text("\n".join(lines))
     print("\n".join(lines))
