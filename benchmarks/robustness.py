@@ -26,6 +26,12 @@ FRICTION_SCALES = (0.0, 0.5, 1.0, 2.0)
 DELAYS_MS = (0, 5, 10, 20)
 
 
+#: the labels of each perturbation's sizes, in order
+SIZES = {"strength": [f"strength {s:.1f}" for s in STRENGTHS],
+         "friction": [f"friction {f:.1f}x" for f in FRICTION_SCALES],
+         "delay": [f"delay {d} ms" for d in DELAYS_MS]}
+
+
 def conditions(env_id: str) -> dict[str, dict[str, Any]]:
     """Label -> env kwargs of each condition, for ``env_id``'s robot."""
     import gymnasium as gym
@@ -38,10 +44,12 @@ def conditions(env_id: str) -> dict[str, dict[str, Any]]:
     env.close()
     preset = robot.actuator_randomization
     found = {"ideal": {"actuator": None}, **robot.reality_gaps}
-    found |= {f"strength {s:.1f}": {"actuator": {"strength": s}} for s in STRENGTHS}
-    found |= {f"friction {f:.1f}x": {"actuator": {"coulomb": f * preset["coulomb_range"][1],
-                                                  "viscous": f * preset["viscous_range"][1]}} for f in FRICTION_SCALES}
-    found |= {f"delay {d} ms": {"actuator": {"delay": int(round(d / 1000 / physics_dt))}} for d in DELAYS_MS}
+    found |= {label: {"actuator": {"strength": s}} for label, s in zip(SIZES["strength"], STRENGTHS)}
+    coulomb, viscous = preset["coulomb_range"][1], preset["viscous_range"][1]
+    found |= {label: {"actuator": {"coulomb": f * coulomb, "viscous": f * viscous}}
+              for label, f in zip(SIZES["friction"], FRICTION_SCALES)}
+    found |= {label: {"actuator": {"delay": int(round(d / 1000 / physics_dt))}}
+              for label, d in zip(SIZES["delay"], DELAYS_MS)}
     return found
 
 
@@ -96,7 +104,7 @@ def write_report(sweep: Path, measured: list[dict[str, Any]]) -> None:
                ("delay", DELAYS_MS, "command delay (ms)"))
     figure, axes = plt.subplots(1, 3, figsize=(13, 3.8), sharey=True)
     for axis, (prefix, sizes, title) in zip(axes, axes_of):
-        chosen = [label for label in labels if label.startswith(prefix + " ")]
+        chosen = SIZES[prefix]
         for arm in arms:
             axis.plot(sizes, [table[arm][label][0] for label in chosen], marker="o", label=arm)
         axis.set_xlabel(title)
