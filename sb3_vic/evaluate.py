@@ -140,8 +140,8 @@ def main(argv: list[str] | None = None) -> None:
                              for values in summaries.values()))  # measured, e.g. no landing, no targets
     Console(width=250).print(table)
 
-    metrics = {name: {"env_id": env_id, "seeds": seeds, "mean": summaries[name],
-                      "episodes": rows[name]}
+    metrics = {name: {"env_id": env_id, "seeds": seeds, "mean": summaries[name], "episodes": rows[name],
+                      "episode_seconds": [len(episode.infos) * episode.dt for episode in episodes]}
                for name, (env_id, episodes) in results.items()}
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
     first = {name: episodes[0] for name, (_, episodes) in results.items()}

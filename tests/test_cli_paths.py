@@ -111,7 +111,10 @@ def test_evaluate_a_model_without_its_run_folder_and_kwargs_over_the_runs(tmp_pa
     assert kwargs["episode_duration"] == 0.5 and kwargs["kp_range"] == [1.0, 8.0]
     evaluate(["--model", str(model), "--episodes", "1", "--out", str(tmp_path / "a"),
               "--env-kwargs", "episode_duration:0.5"])
-    (episode,) = json.loads((tmp_path / "a" / "metrics.json").read_text())["Hopper-VariableGain-v0_1"]["episodes"]
+    evaluated = json.loads((tmp_path / "a" / "metrics.json").read_text())["Hopper-VariableGain-v0_1"]
+    (episode,) = evaluated["episodes"]
+    # the command's episodes ran with the kwarg on top: 0.5 s (31 steps of 16 ms), not the run's 0.3 s
+    assert evaluated["episode_seconds"] == [pytest.approx(0.5, abs=0.016)]
     lone = tmp_path / "lone" / "policy.zip"  # a model copied away from its config.yml
     lone.parent.mkdir()
     lone.write_bytes(model.read_bytes())
