@@ -17,13 +17,14 @@ sampling) is swapped per seed, so that each seed draws what it would draw alone.
 seed trained alone is only the floating-point order of a batched matrix product; see
 ``docs/training.md`` ("many seeds in one process") for what was measured.
 
-Three things had to change around SBX, none inside it: ``_train``'s arguments are gathered per seed
-and stacked (its train states carry their optimiser and apply function as static fields, which differ
-per seed as objects but not as functions, so the seeds' pytrees are flattened and rebuilt with each
-seed's own structure); the exploration step is taken out of ``predict`` so that it can be batched; and
-SB3's ``learn`` loop is driven by :func:`learn_in_lockstep`, one env step of every seed at a time,
-with SB3's ``collect_rollouts`` asked for one step at a time (``train_freq`` of N steps trains every
-N steps, as SB3's loop does).
+Three things had to change around SBX, none inside it. The seeds' train states are stacked once and kept
+stacked while the group trains, and written back into each model only before something reads them (an
+evaluation, a checkpoint, the end: :class:`SyncFromGroup`): passing each seed's ~60 arrays in and out of one
+jitted call cost 3.8 ms of dispatch for 10 seeds against 7 ms of update. The seeds' pytrees differ in
+static fields (their optimiser and apply function are distinct objects, the same functions), so they are
+stacked leaf by leaf and rebuilt with each seed's own structure. And SB3's ``learn`` loop is driven by
+:func:`learn_in_lockstep`, one env step of every seed at a time, with SB3's ``collect_rollouts`` asked for
+one step at a time (``train_freq`` of N steps trains every N steps, as SB3's loop does).
 """
 
 from __future__ import annotations
