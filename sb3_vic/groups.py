@@ -66,12 +66,17 @@ def parse_seeds(words: Sequence[str]) -> list[int]:
     return seeds
 
 
+def groupable_learners() -> str:
+    """:data:`GROUPABLE` for an error message: ``"td3 on sbx, ddpg on sbx, sac on sbx"``."""
+    return ", ".join(f"{algo} on {backend}" for algo, backend in GROUPABLE)
+
+
 def check_groupable(config: dict[str, Any]) -> None:
     """ConfigError unless ``config``'s learner and backend train in groups (:data:`GROUPABLE`)."""
     pair = (config["algo"], config.get("backend", "sb3"))
     if pair not in GROUPABLE:
-        can = ", ".join(f"{algo} on {backend}" for algo, backend in GROUPABLE)
-        raise ConfigError(f"{pair[0]} on {pair[1]} cannot train seeds in a group; those that can: {can} "
+        raise ConfigError(f"{pair[0]} on {pair[1]} cannot train seeds in a group; those that can: "
+                          f"{groupable_learners()} "
                           "(--backend sbx, pip install \"sb3_vic[sbx]\")")
 
 

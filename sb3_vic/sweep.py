@@ -130,14 +130,14 @@ def load_sweep(path: Path) -> dict[str, Any]:
         if key in sweep and not (is_int(sweep[key]) and sweep[key] >= minimum):
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {sweep[key]!r}")
     if int(sweep.get("seeds_per_process", 1)) > 1:
-        from sb3_vic.groups import GROUPABLE
+        from sb3_vic.groups import GROUPABLE, groupable_learners
 
         algos = sweep.get("algo", "td3")
         for algo in algos if isinstance(algos, list) else [algos]:
             if (algo, sweep.get("backend", "sb3")) not in GROUPABLE:
-                can = ", ".join(f"{a} on {b}" for a, b in GROUPABLE)
                 raise ConfigError(f"{path}: seeds_per_process {sweep['seeds_per_process']} groups seeds of SBX's "
-                                  f"learners only ({can}), not {algo} on {sweep.get('backend', 'sb3')}: set "
+                                  f"learners only ({groupable_learners()}), not {algo} on "
+                                  f"{sweep.get('backend', 'sb3')}: set "
                                   "backend: sbx, or drop seeds_per_process")
     return sweep
 
