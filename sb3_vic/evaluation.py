@@ -15,6 +15,7 @@ from sb3_vic import runs
 from sb3_vic.algos import algo_class
 from sb3_vic.config import ConfigError
 from sb3_vic.envs import ImpedanceEnv
+from sb3_vic.plots import command_series
 from sb3_vic.registration import kwargs_for_another_task, resolve_env_id, robot_class, variant_of
 
 
@@ -68,8 +69,10 @@ def command_chatter(infos: list[dict[str, Any]]) -> dict[str, float]:
     - ``gain_chatter``: mean ``|Kp_t - Kp_{t-1}|`` over the episode's mean ``Kp`` (1 is a change as
       large as the gain itself at every step; 0 for constant gains and for torque control);
     - ``target_chatter``: mean ``|q_des_t - q_des_{t-1}|``, rad per env step.
+
+    For a task-space command, the same of ``kx`` and ``x_des`` on the commanded axes (m per env step).
     """
-    kp, q_des = (np.array([info[key] for info in infos]) for key in ("kp", "q_des"))
+    q_des, kp, _ = command_series(infos)
     if len(infos) < 2:
         return {"gain_chatter": 0.0, "target_chatter": 0.0}
     mean_kp = kp.mean()
@@ -80,8 +83,9 @@ def command_chatter(infos: list[dict[str, Any]]) -> dict[str, float]:
 def tracking_error(infos: list[dict[str, Any]]) -> float:
     """RMS over env steps and joints of ``q_des^t - q^{t+1}``, rad: the distance the tracking reward
     penalises (``r_tt = -k ||q_des^t - q^{t+1}||^2``; Fig. 5 plots the two). NaN under torque control
-    (zero gains everywhere), which sets no targets."""
-    kp, q_des, q = (np.array([info[key] for info in infos]) for key in ("kp", "q_des", "q"))
+    (zero gains everywhere), which sets no targets. For a task-space command, ``x_des^t - x^{t+1}`` on the
+    commanded axes (m)."""
+    q_des, kp, q = command_series(infos)
     if not np.any(kp > 0):
         return float("nan")
     return float(np.sqrt(np.mean((q_des - q) ** 2)))

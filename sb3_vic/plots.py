@@ -6,6 +6,8 @@ from typing import Any
 
 import matplotlib
 
+from sb3_vic.envs.base import command_keys
+
 matplotlib.use("Agg")  # offscreen: figures go to files and TensorBoard
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -17,6 +19,15 @@ def series(infos: list[dict[str, Any]], key: str) -> np.ndarray:
     return np.array([info[key] for info in infos])
 
 
+def command_series(infos: list[dict[str, Any]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The target, stiffness and measured position of every step, each shape ``(steps, n)``: per joint for a
+    joint command (rad, Nm/rad), per commanded task axis (``info["commanded_axes"]``; m or rad, N/m or Nm/rad)
+    for a task-space one."""
+    target, stiffness, _, measured = command_keys(infos[0])
+    columns = infos[0].get("commanded_axes", slice(None))
+    return tuple(series(infos, key)[:, columns] for key in (target, stiffness, measured))
+
+
 def _shade_contact(ax: plt.Axes, t: np.ndarray, contact: np.ndarray) -> None:
     """Grey bands where ``contact`` is true."""
     edges = np.flatnonzero(np.diff(np.concatenate([[0], contact.astype(int), [0]])))
@@ -24,26 +35,37 @@ def _shade_contact(ax: plt.Axes, t: np.ndarray, contact: np.ndarray) -> None:
         ax.axvspan(t[start], t[min(stop, len(t) - 1)], color="0.85", lw=0)
 
 
-def impedance_profile(infos: list[dict[str, Any]], dt: float, joint_names: list[str] | None = None) -> Figure:
-    """q and q_des, Kp and tau of each joint over time (columns: joints), contact phases shaded."""
+def impedance_profile(infos: list[dict[str, Any]], dt: float, joint_names: list[str] | None = None,
+                      task_axes: list[str] | None = None) -> Figure:
+    """Position and target, stiffness and torque over time, contact phases shaded. Columns: the joints
+    (q, q_des, Kp), or for a task-space command the commanded task axes (x, x_des, Kx: the Cartesian
+    stiffness profile) with the torque of the joint of the same index."""
     t = np.arange(len(infos)) * dt
-    q, q_des, kp, tau = (series(infos, key) for key in ("q", "q_des", "kp", "tau"))
+    q_des, kp, q = command_series(infos)
+    tau = series(infos, "tau")
     contact = series(infos, "in_contact")
     n = q.shape[1]
-    names = joint_names or [f"joint {j}" for j in range(n)]
+    task = "kx" in infos[0]
+    if task:
+        all_axes = task_axes or [f"axis {i}" for i in range(len(infos[0]["kx"]))]
+        names = [all_axes[i] for i in np.arange(len(all_axes))[infos[0].get("commanded_axes", slice(None))]]
+    else:
+        names = joint_names or [f"joint {j}" for j in range(n)]
     fig, axes = plt.subplots(3, n, figsize=(4.2 * n, 6.0), sharex=True, squeeze=False)
     for j in range(n):
         for row in range(3):
             _shade_contact(axes[row, j], t, contact)
-        axes[0, j].plot(t, q[:, j], label="q")
+        axes[0, j].plot(t, q[:, j], label="x" if task else "q")
         if np.any(kp[:, j] > 0):
-            axes[0, j].plot(t, q_des[:, j], "--", label="q_des")
+            axes[0, j].plot(t, q_des[:, j], "--", label="x_des" if task else "q_des")
         axes[1, j].plot(t, kp[:, j], color="tab:green")
-        axes[2, j].plot(t, tau[:, j], color="tab:red")
+        if j < tau.shape[1]:
+            axes[2, j].plot(t, tau[:, j], color="tab:red")
+            axes[2, j].set_title(f"joint {j}" if task else "", fontsize=8)
         axes[0, j].set_title(names[j])
         axes[2, j].set_xlabel("time (s)")
-    axes[0, 0].set_ylabel("position (rad)")
-    axes[1, 0].set_ylabel("Kp (Nm/rad)")
+    axes[0, 0].set_ylabel("position (m)" if task else "position (rad)")
+    axes[1, 0].set_ylabel("Kx (form's units)" if task else "Kp (Nm/rad)")
     axes[2, 0].set_ylabel("torque (Nm)")
     axes[0, 0].legend(loc="upper right", fontsize=8)
     fig.suptitle("impedance profile (grey: ground contact)")

@@ -24,7 +24,14 @@ import numpy as np
 from sb3_vic.config import ConfigError
 from sb3_vic.envs import HopperEnv, ImpedanceEnv, KukaCircleEnv
 from sb3_vic.envs.base import ROBOT_PIECES
-from sb3_vic.wrappers import FixedGainPD, TorqueControl, TrajectoryTrackingReward, VariableGainPD
+from sb3_vic.wrappers import (
+    CartesianFixedGain,
+    CartesianVariableGain,
+    FixedGainPD,
+    TorqueControl,
+    TrajectoryTrackingReward,
+    VariableGainPD,
+)
 from sb3_vic.wrappers.control import ImpedanceAction
 
 NAMESPACE = "sb3_vic"
@@ -45,7 +52,18 @@ CONTROLS: dict[str, type[ImpedanceAction]] = {
     "Torque": TorqueControl,
     "FixedGain": FixedGainPD,
     "VariableGain": VariableGainPD,
+    "CartesianFixedGain": CartesianFixedGain,
+    "CartesianVariableGain": CartesianVariableGain,
 }
+#: the task-space family: ids only for robots with a task space (``task_axes``)
+TASK_SPACE_CONTROLS = ("CartesianFixedGain", "CartesianVariableGain")
+
+
+def controls_of(env_class: type[ImpedanceEnv]) -> list[str]:
+    """The parametrisations ``env_class`` gets ids for: the joint-space ones, and the Cartesian ones where the
+    robot has a task space."""
+    return [control for control in CONTROLS
+            if control not in TASK_SPACE_CONTROLS or getattr(env_class, "task_axes", ())]
 
 
 def env_id(task: str, control: str, tracking: bool = False) -> str:
@@ -108,8 +126,8 @@ def _check_type(key: str, value: Any, param: inspect.Parameter, name: str) -> No
 def _variants(task: str) -> list[tuple[str, str, bool]]:
     """Every (task, control, tracking) that ``task`` gets an id for."""
     return [(task, control, tracking)
-            for control, control_class in CONTROLS.items()
-            for tracking in ((False, True) if TASKS[task].tracking and control_class.has_position_targets
+            for control in controls_of(TASKS[task].env_class)
+            for tracking in ((False, True) if TASKS[task].tracking and CONTROLS[control].has_position_targets
                              else (False,))]
 
 
@@ -212,7 +230,7 @@ def missing_pieces(env_class: type) -> list[str]:
 
     missing = [piece for piece in ROBOT_PIECES if owner(piece) in (None, ImpedanceEnv)]
     defaults = getattr(env_class, "control_defaults", {})
-    missing += [f"control_defaults[{control!r}]" for control in (*CONTROLS, "Tracking")
+    missing += [f"control_defaults[{control!r}]" for control in (*controls_of(env_class), "Tracking")
                 if "control_defaults" not in missing and control not in defaults]
     return missing
 

@@ -9,6 +9,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import Figure
 
 from sb3_vic import plots
+from sb3_vic.envs.base import command_keys
 from sb3_vic.evaluation import episode_metrics, rollout
 
 TEXT_FORMATS = ("stdout", "log", "json", "csv")  # a figure or histogram goes to TensorBoard only
@@ -22,7 +23,8 @@ class ImpedanceFigureCallback(BaseCallback):
     the arm's ``eval/table_force``) as an image, the robot's metrics of that episode, ``solved``
     and the command's chatter as ``eval_metrics/<name>`` scalars (the hopper's ``landing_ratio``
     among them), and per-joint histograms ``eval/kp_<j>`` and ``eval/q_des_<j>`` of the episode's
-    gains (Nm/rad) and targets (rad).
+    gains (Nm/rad) and targets (rad); for a task-space command ``eval/kx_<i>`` and ``eval/x_des_<i>`` of each
+    commanded axis.
 
     Args:
         env_id: the id to roll out (a fresh env each time).
@@ -42,10 +44,11 @@ class ImpedanceFigureCallback(BaseCallback):
         for metric, value in episode_metrics(episode).items():  # the robot's metrics, solved and chatter
             if not metric.startswith(("term/", "return")) and np.isfinite(value):
                 self.logger.record(f"eval_metrics/{metric}", value)
-        kp, q_des = plots.series(episode.infos, "kp"), plots.series(episode.infos, "q_des")
+        q_des, kp, _ = plots.command_series(episode.infos)
+        target, stiffness, _, _ = command_keys(episode.infos[0])
         for j in range(kp.shape[1]):
             if np.any(kp[:, j] > 0):
-                self.logger.record(f"eval/kp_{j}", kp[:, j], exclude=TEXT_FORMATS)
-                self.logger.record(f"eval/q_des_{j}", q_des[:, j], exclude=TEXT_FORMATS)
+                self.logger.record(f"eval/{stiffness}_{j}", kp[:, j], exclude=TEXT_FORMATS)
+                self.logger.record(f"eval/{target}_{j}", q_des[:, j], exclude=TEXT_FORMATS)
         self.logger.dump(self.num_timesteps)
         return True

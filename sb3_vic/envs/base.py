@@ -14,6 +14,11 @@ The wrappers in :mod:`sb3_vic.wrappers` map a policy's ``[-1, 1]`` action onto t
 An optional actuator model (:mod:`sb3_vic.envs.actuators`) delays the command, scales the motor
 torque and adds joint friction; ``info["tau"]`` is the motor's torque at the last physics step,
 ``info["tau_joint"]`` what the joint received (the same for the ideal actuator).
+
+A robot with a task space (``task_axes``) also takes the task-space command ``{x_des, kx, dx}``
+(:mod:`sb3_vic.envs.task_space`), whose law is re-evaluated at every physics step from PyBullet's
+Jacobian and then passes the same limits; its ``info`` then carries ``x_des``, ``kx``, ``dx`` and the
+measured task coordinates ``x`` in place of ``q_des``, ``kp`` and ``kd`` (:func:`command_keys`).
 """
 
 from __future__ import annotations
@@ -31,11 +36,19 @@ import pybullet as p
 from gymnasium import spaces
 
 from sb3_vic.envs.actuators import ActuatorDraw, ActuatorModel
+from sb3_vic.envs.task_space import FORMS, TASK_COMMAND_KEY_SET, TASK_COMMAND_KEYS, HeldTaskCommand, TaskSpaceLaw, task_torque
 
 IDEAL_ACTUATOR = ActuatorDraw()
 
 COMMAND_KEYS = ("q_des", "kp", "kd", "tau_ff")
 COMMAND_KEY_SET = frozenset(COMMAND_KEYS)
+
+
+def command_keys(info: dict[str, Any]) -> tuple[str, str, str, str]:
+    """The keys of a step's ``info`` (or a command) that hold its family's target, stiffness, damping and
+    measured position: ``("x_des", "kx", "dx", "x")`` for a task-space command, ``("q_des", "kp", "kd", "q")``
+    for a joint one."""
+    return ("x_des", "kx", "dx", "x") if "kx" in info else ("q_des", "kp", "kd", "q")
 
 
 #: pybullet's GUI needs a display: without one, "human" is not offered (gymnasium's checkers then skip it)
@@ -104,6 +117,18 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     default_run_minutes: ClassVar[dict[str, float]] = {}
     #: "solved", as ``{metric: (op, threshold)}`` with op ``"<"``, ``"<="``, ``">"`` or ``">="``: all must hold
     solved_criteria: ClassVar[dict[str, tuple[str, float]]]
+    #: the task-space axes' names (the task-space command has one entry per axis); empty: no task space
+    task_axes: ClassVar[tuple[str, ...]] = ()
+    #: the task axes a Cartesian parametrisation can command (its ``axes`` kwarg), by name, the first the default;
+    #: the other axes are held at the nominal pose with fixed gains
+    task_axis_sets: ClassVar[dict[str, tuple[int, ...]]] = {}
+    #: the box (m or rad, ``(low, high)`` per task axis) that task-space targets stay in
+    task_workspace: ClassVar[tuple[tuple[float, ...], tuple[float, ...]]] = ((), ())
+    #: the task-space law's form (``"plain"`` or ``"operational"``) a Cartesian parametrisation uses unless given one
+    default_task_form: ClassVar[str] = "plain"
+    #: per form, the Cartesian parametrisations' default gains: ``kx`` and ``kx_range`` (per task axis), ``damping``
+    #: (``dx / sqrt(kx)`` per task axis), ``nullspace_kp`` and ``nullspace_kd`` (per joint) and ``singular_damping``
+    cartesian_gains: ClassVar[dict[str, dict[str, Any]]] = {}
     #: camera for ``rgb_array``: target (m), distance (m), yaw and pitch (deg)
     camera: ClassVar[dict[str, Any]] = {"target": (0.0, 0.0, 0.3), "distance": 1.2, "yaw": 0.0, "pitch": -10.0}
 
@@ -183,9 +208,12 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
                              physicsClientId=self._client)
         self._speed_limit = math.inf if self.max_joint_velocity is None else self.max_joint_velocity
         self._tau_max_list = self.tau_max.tolist()
+        self._q_nominal = np.asarray(self.nominal_posture, dtype=np.float64)
         self._no_feedforward = [0.0] * n
         self._step_count = 0
         self._has_reset = False  # the world is only set up by reset(), as gymnasium's API requires
+        self.task_law: TaskSpaceLaw | None = None  # set by a Cartesian parametrisation (use_task_law)
+        self._law_diverged = False
         self._hold_zero_command()
 
     def _free_default_motors(self) -> None:
@@ -219,6 +247,20 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         """The robot's own feedforward torque at joint positions ``q`` (rad): Nm, one per joint,
         added under every parametrisation (none by default)."""
         return self._no_feedforward
+
+    def _task_kinematics(self, q: list[float]) -> tuple[list[float], np.ndarray]:
+        """The task coordinates at joint positions ``q`` (rad) (one per task axis, m or rad) and their
+        Jacobian (PyBullet's, shape ``(n_axes, n_joints)``), for a robot with ``task_axes``. The joints must be
+        at ``q`` in the simulation (as at every physics step)."""
+        raise NotImplementedError(f"{type(self).__name__} defines no task space (task_axes)")
+
+    def _task_error(self, x_des: np.ndarray, x: list[float]) -> np.ndarray:
+        """``x_des - x`` per task axis (robots with orientation axes override it)."""
+        return x_des - np.asarray(x)
+
+    def _joint_space_inertia(self, q: list[float]) -> np.ndarray:
+        """The actuated joints' mass matrix at ``q`` (kg m^2, ``(n_joints, n_joints)``), for the operational form."""
+        return np.asarray(p.calculateMassMatrix(self.robot, list(q), physicsClientId=self._client))
 
     def _read_state(self) -> None:
         """Read the world once after an env step's physics (and after reset), for observation,
@@ -268,16 +310,46 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         """Joint positions (rad, shape ``(n_joints,)``) read after the last step or reset."""
         return np.array(self._q)
 
+    @property
+    def measured_x(self) -> np.ndarray:
+        """Task coordinates (m or rad, shape ``(n_axes,)``) after the last step or reset."""
+        return np.array(self._task_kinematics(self._q)[0])
+
+    def task_coordinates(self, q: Sequence[float]) -> np.ndarray:
+        """Task coordinates (shape ``(n_axes,)``) at joint positions ``q`` (rad); the joints are put back."""
+        cid, body = self._client, self.robot
+        saved = p.getJointStates(body, self.joint_ids, physicsClientId=cid)
+        for joint, value in zip(self.joint_ids, q):
+            p.resetJointState(body, joint, float(value), 0.0, physicsClientId=cid)
+        x = np.array(self._task_kinematics(list(q))[0])
+        for joint, state in zip(self.joint_ids, saved):
+            p.resetJointState(body, joint, state[0], state[1], physicsClientId=cid)
+        return x
+
+    def use_task_law(self, law: TaskSpaceLaw) -> None:
+        """Evaluate task-space commands with ``law`` (set by a Cartesian parametrisation when it wraps the env)."""
+        if not self.task_axes:
+            raise TypeError(f"{type(self).__name__} defines no task space (task_axes), so it takes no task-space "
+                            "command")
+        if law.form not in FORMS:
+            raise ValueError(f"form must be one of {', '.join(map(repr, FORMS))}, got {law.form!r}")
+        self.task_law = law
+        self._command = self._zero_task_command()
+
     def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
         """Actuated joint positions (rad) and velocities (rad/s), each shape ``(n_joints,)``."""
         q, dq = self._joint_lists()
         return np.array(q), np.array(dq)
 
     def _hold_command(self, action: dict[str, np.ndarray]) -> None:
-        """Validate ``action`` and hold it: ``_command`` for info, ``_held`` for :func:`impedance_law`."""
+        """Validate ``action`` and hold it: ``_command`` for info, ``_held`` for the physics steps' law."""
+        if isinstance(action, dict) and action.keys() == TASK_COMMAND_KEY_SET and self.task_law is not None:
+            self._hold_task_command(action)
+            return
         if not isinstance(action, dict) or action.keys() != COMMAND_KEY_SET:
             got = sorted(action) if isinstance(action, dict) else type(action).__name__
-            raise ValueError(f"the command must be a dict with keys {list(COMMAND_KEYS)}, got {got}")
+            task = (f" or, for the task-space law, {list(TASK_COMMAND_KEYS)}" if self.task_law is not None else "")
+            raise ValueError(f"the command must be a dict with keys {list(COMMAND_KEYS)}{task}, got {got}")
         try:
             stacked = np.array([action[key] for key in COMMAND_KEYS], dtype=np.float64)
         except (TypeError, ValueError):
@@ -294,6 +366,31 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self._command = dict(zip(COMMAND_KEYS, stacked))  # rows of a fresh array: safe to hand out in info
         self._held = list(zip(*stacked.tolist(), self._tau_max_list))
 
+    def _hold_task_command(self, action: dict[str, np.ndarray]) -> None:
+        n = len(self.task_axes)
+        try:
+            stacked = np.array([action[key] for key in TASK_COMMAND_KEYS], dtype=np.float64)
+        except (TypeError, ValueError):
+            stacked = None
+        if stacked is None or stacked.shape != (len(TASK_COMMAND_KEYS), n):
+            shapes = {key: _shape_of(action[key]) for key in TASK_COMMAND_KEYS}
+            raise ValueError(f"each task-space command entry must be {n} numbers (one per axis of {self.task_axes}), "
+                             f"got shapes {shapes} in {action!r}")
+        if not np.isfinite(stacked).all():
+            bad = [key for key, row in zip(TASK_COMMAND_KEYS, stacked) if not np.isfinite(row).all()]
+            raise ValueError(f"task-space command entries must be finite, got {({key: action[key] for key in bad})}")
+        if np.any(stacked[1:] < 0):
+            raise ValueError(f"task-space gains must be >= 0, got kx={stacked[1]}, dx={stacked[2]}")
+        self._command = dict(zip(TASK_COMMAND_KEYS, stacked))
+        self._held = HeldTaskCommand(*stacked)
+
+    def _zero_task_command(self) -> dict[str, np.ndarray]:
+        """What ``info`` reports of a task-space env before its first command: targets at the measured
+        coordinates, zero gains (the held command is the zero joint command: gravity compensation only)."""
+        zeros = np.zeros(len(self.task_axes))
+        x = self.measured_x if self._has_reset else zeros
+        return {"x_des": x, "kx": zeros, "dx": zeros.copy()}
+
     def _hold_zero_command(self) -> None:
         self._hold_command(dict(zip(COMMAND_KEYS, np.zeros((len(COMMAND_KEYS), self.n_joints)))))
         self._tau = self._tau_joint = [0.0] * self.n_joints
@@ -309,6 +406,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self._reset_world()
         self._read_state()
         self._has_reset = True
+        if self.task_law is not None:
+            self._command = self._zero_task_command()
         return self._observe(), self._info()
 
     def step(self, action: dict[str, np.ndarray]):
@@ -319,10 +418,16 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         actuator, recent = self.actuator, self._recent_commands
         v_max = self._speed_limit if actuator.max_joint_velocity is None else actuator.max_joint_velocity
         cid, body, joints = self._client, self.robot, self.joint_ids
+        self._law_diverged = False
         for _ in range(self.decimation):
             q, dq = self._joint_lists()
             recent.append(self._held)
-            tau = [actuator.strength * t for t in impedance_law(recent[0], q, dq, self._feedforward_torque(q), v_max)]
+            held = recent[0]
+            if held.__class__ is HeldTaskCommand:
+                law = self._task_space_law(held, q, dq, v_max)
+            else:
+                law = impedance_law(held, q, dq, self._feedforward_torque(q), v_max)
+            tau = [actuator.strength * t for t in law]
             tau_joint = actuator.joint_torque(tau, dq)
             p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau_joint, physicsClientId=cid)
             p.stepSimulation(physicsClientId=cid)
@@ -332,7 +437,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         self._read_state()
         obs = self._observe()
         v = self.divergence_velocity
-        diverged = not (np.isfinite(obs).all() and all(abs(x) < v for x in self._dq))
+        diverged = self._law_diverged or not (np.isfinite(obs).all() and all(abs(x) < v for x in self._dq))
         if diverged:
             terms = {name: 0.0 for name in self._reward_terms()}
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
@@ -344,9 +449,28 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
         info["diverged"] = diverged
         return obs, float(sum(terms.values())), False, truncated, info
 
+    def _task_space_law(self, held: HeldTaskCommand, q: list[float], dq: list[float],
+                        max_joint_velocity: float) -> list[float]:
+        """The task-space law's torque at one physics step (Nm per joint), limited as the joint law's; zero
+        torques, and the episode marked diverged, where it is not finite (a degenerate Jacobian)."""
+        law = self.task_law
+        x, jacobian = self._task_kinematics(q)
+        inertia = self._joint_space_inertia(q) if law.form == "operational" else None
+        torque = task_torque(law, held, self._task_error(held.x_des, x), jacobian, np.array(q), np.array(dq),
+                             self._q_nominal, inertia).tolist()
+        if not all(map(math.isfinite, torque)):
+            self._law_diverged = True
+            torque = self._no_feedforward
+        feedforward = [(0.0, 0.0, 0.0, t, limit) for t, limit in zip(torque, self._tau_max_list)]
+        return impedance_law(feedforward, q, dq, self._feedforward_torque(q), max_joint_velocity)
+
     def _info(self) -> dict[str, Any]:
         c = self._command
-        return {"q_des": c["q_des"], "kp": c["kp"], "kd": c["kd"], "q": np.array(self._q), "tau": np.array(self._tau),
+        if "kx" in c:
+            command = {"x_des": c["x_des"], "kx": c["kx"], "dx": c["dx"], "x": self.measured_x}
+        else:
+            command = {"q_des": c["q_des"], "kp": c["kp"], "kd": c["kd"]}
+        return {**command, "q": np.array(self._q), "tau": np.array(self._tau),
                 "tau_joint": np.array(self._tau_joint), **self._step_info()}
 
     def render(self) -> np.ndarray | None:

@@ -10,7 +10,7 @@ import numpy as np
 import pybullet as p
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv
+from sb3_vic.envs.base import ImpedanceEnv, command_keys
 from sb3_vic.envs.checks import nonnegative, ordered_pair
 
 SEGMENT_LENGTH = 0.16  # m, hip to knee and knee to foot centre
@@ -34,6 +34,9 @@ HEIGHT_REWARDS = ("per_step", "new_max")
 #: every hopper parametrisation's default ``action_filter`` alpha (a time constant of about 6 env steps, 100 ms)
 ACTION_FILTER = 0.15
 IMPACT_SHAPES = ("excess", "above_limit", "over_passive")
+#: the Cartesian ids' targets: a box around the foot's nominal point (0, -0.264) m, reaching the straight knee
+#: (z -0.32 m) for push-off and 11 cm up for flight, +-12 cm fore and aft; the action filter as the joint ids'
+CARTESIAN_MAP = {"target_map": "nominal", "target_span": (0.12, 0.055), "action_filter": ACTION_FILTER}
 
 
 def height_kernel(h: float) -> float:
@@ -121,6 +124,7 @@ class HopperEnv(ImpedanceEnv):
     control_defaults = {"Torque": {"action_filter": ACTION_FILTER},
                         "FixedGain": {"kp": 5.0, "action_filter": ACTION_FILTER},
                         "VariableGain": {"kp_range": (0.5, 10.0), "action_filter": ACTION_FILTER},
+                        "CartesianFixedGain": CARTESIAN_MAP, "CartesianVariableGain": CARTESIAN_MAP,
                         "Tracking": {"k": 0.1}}
     #: 1 ms physics steps; friction of about 2 % of the 2.5 Nm motors (no measured figures exist for the leg)
     reality_gaps = {
@@ -138,6 +142,26 @@ class HopperEnv(ImpedanceEnv):
     #: the default command's median over seeds 20-22 (18-27 min) beside another training and the test suite, on
     #: this project's 2-core CPU machine (benchmarks/results/defaults_check/)
     default_run_minutes = {"sb3": 22.0}
+    #: the foot's centre relative to the hip in the leg's plane (world x forward, z up; m)
+    task_axes = ("x", "z")
+    task_axis_sets = {"foot": (0, 1)}
+    #: within the leg's reach (0.32 m stretched) and clear of the body: the straight knee (z = -0.32) is reachable
+    task_workspace = ((-0.25, -0.32), (0.25, -0.08))
+    #: the plain form: the leg's Jacobian is singular with the knee straight, which every hop passes, and the
+    #: plain law stays bounded there (docs/TASK_SPACE.md, "choosing each robot's form")
+    default_task_form = "plain"
+    #: plain: 150 and 750 N/m are what joint Kp 5 Nm/rad gives at the foot in the nominal stance (hip 0.6, knee
+    #: -1.2 rad: J^-T Kp J^-1 has diagonal 72 and 766 N/m); the variable range is 1/10 to 2x of it, as the joint
+    #: one; damping dx / sqrt(kx) 0.12 and 0.56, the joint default's kd 0.1 Nm s/rad seen at the foot. The
+    #: operational form's gains (1/s^2) give the same stiffness and damping in the nominal stance (divided by
+    #: Lambda's diagonal there, 0.041 and 0.066 kg); its singular_damping (1/kg) bounds Lambda by 1 kg, against
+    #: Lambda^-1's eigenvalues of 11 and 64 1/kg in that stance
+    cartesian_gains = {
+        "plain": {"kx": (150.0, 750.0), "kx_range": ((15.0, 75.0), (300.0, 1500.0)), "damping": (0.12, 0.56),
+                  "nullspace_kp": 0.0, "nullspace_kd": 0.0, "singular_damping": 0.01},
+        "operational": {"kx": (3600.0, 11000.0), "kx_range": ((360.0, 1100.0), (7200.0, 22000.0)), "damping": (0.6, 2.2),
+                        "nullspace_kp": 0.0, "nullspace_kd": 0.0, "singular_damping": 1.0},
+    }
     #: hopping: at least two hops per episode, of 0.1 m on average
     solved_criteria = {"hops": (">=", 2.0), "jump_height_mean": (">=", MIN_JUMP_HEIGHT)}
 
@@ -204,6 +228,7 @@ class HopperEnv(ImpedanceEnv):
                  for j in range(p.getNumJoints(robot, physicsClientId=cid))}
         self._slider, self._foot = names["slider"], names["foot_fixed"]
         joint_ids = [names["hip"], names["knee"]]
+        self._upper_leg = names["hip"]  # the hip joint's child link: its frame sits on the hip axis
         half = (1.0, 1.0, 0.5)
         shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=cid)
         visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=(0.35, 0.55, 0.35, 1.0),
@@ -278,6 +303,20 @@ class HopperEnv(ImpedanceEnv):
         hip, knee = self._tau_sum
         self._tau_sum = [hip + tau[0], knee + tau[1]]
 
+    def _task_kinematics(self, q: list[float]) -> tuple[list[float], np.ndarray]:
+        """The foot's centre relative to the hip (x, z; m) and its Jacobian on hip and knee (2 x 2; the slider
+        moves both points alike)."""
+        cid = self._client
+        hip, foot = (state[4] for state in p.getLinkStates(self.robot, [self._upper_leg, self._foot],
+                                                            computeForwardKinematics=True, physicsClientId=cid))
+        linear, _ = p.calculateJacobian(self.robot, self._foot, (0.0, 0.0, 0.0), [0.0, *q], [0.0] * 3, [0.0] * 3,
+                                        physicsClientId=cid)
+        return [foot[0] - hip[0], foot[2] - hip[2]], np.array([linear[0][1:], linear[2][1:]])
+
+    def _joint_space_inertia(self, q: list[float]) -> np.ndarray:
+        """The leg's block of the mass matrix (hip, knee; kg m^2): the leg's inertia with the base held."""
+        return np.asarray(p.calculateMassMatrix(self.robot, [0.0, *q], physicsClientId=self._client))[1:, 1:]
+
     def base_state(self) -> tuple[float, float]:
         """Base height (m, world frame) and vertical velocity (m/s)."""
         z, vz = p.getJointState(self.robot, self._slider, physicsClientId=self._client)[:2]
@@ -319,7 +358,8 @@ class HopperEnv(ImpedanceEnv):
             "smoothness": -w["smoothness"] * change,
         }
         previous, command = self._previous_command, self._command
-        for term, key in (("target_smoothness", "q_des"), ("gain_smoothness", "kp")):
+        target, stiffness, _, _ = command_keys(command)
+        for term, key in (("target_smoothness", target), ("gain_smoothness", stiffness)):
             if w[term] > 0:
                 delta = 0.0 if previous is None else float(np.sum((command[key] - previous[key]) ** 2))
                 terms[term] = -w[term] * delta

@@ -17,6 +17,7 @@ from gymnasium import spaces
 
 from sb3_vic.envs.base import ImpedanceEnv
 from sb3_vic.envs.checks import nonnegative, ordered_pair
+from sb3_vic.envs.task_space import quaternion_conjugate, quaternion_multiply, quaternion_of, rotation_vector
 
 # KUKA LWR 4+ limits, applied to pybullet's kuka_iiwa model.
 LWR_JOINT_LIMITS = np.deg2rad([170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 170.0])  # rad, symmetric
@@ -211,6 +212,9 @@ class KukaCircleEnv(ImpedanceEnv):
         "FixedGain": {"kp": KUKA_KP, "target_map": "relative", "target_span": 0.1},
         "VariableGain": {"kp_range": (tuple(float(k) / 10 for k in KUKA_KP), tuple(2.0 * k for k in KUKA_KP)),
                          "target_map": "relative", "target_span": 0.1},
+        #: targets x + a * 5 cm (robosuite's OSC delta cap), as the joint ids' relative map
+        "CartesianFixedGain": {"target_map": "relative", "target_span": 0.05},
+        "CartesianVariableGain": {"target_map": "relative", "target_span": 0.05},
         "Tracking": {"k": 1.0},
     }
     #: 2 ms physics steps; friction of about 1 % of the 100-176 Nm motors
@@ -226,6 +230,29 @@ class KukaCircleEnv(ImpedanceEnv):
     #: gap's 10 ms delay and 80 % motor lie outside these
     actuator_randomization = {"delay_range": (0, 2), "strength_range": (0.9, 1.1), "coulomb_range": (0.0, 1.0),
                               "viscous_range": (0.0, 0.5)}
+    #: the tool point (the sphere's centre; on the flange, its face's centre; m, world frame) and the tool's
+    #: orientation relative to the nominal posture's (the rotation vector of R R_nominal^T, rad, world frame)
+    task_axes = ("x", "y", "z", "rx", "ry", "rz")
+    #: ``"position"`` (default): the policy commands the tool point and the orientation is held at the nominal
+    #: one by its own stiffness (robosuite's OSC_POSITION); ``"pose"``: the policy commands both
+    task_axis_sets = {"position": (0, 1, 2), "pose": (0, 1, 2, 3, 4, 5)}
+    #: over the table's reach, below the shoulder, and within 1 rad of the tool pointing down
+    task_workspace = ((0.2, -0.6, 0.5, -1.0, -1.0, -1.0), (1.0, 0.6, 1.4, 1.0, 1.0, 1.0))
+    default_task_form = "plain"
+    #: plain: 500 N/m, 50 Nm/rad about the horizontal axes and 10 about the tool's (whose inertia is 0.001 kg m^2,
+    #: as joint a7's Kp 10), the variable range 1/10 to 2x of it (as the joint one); damping ``dx / sqrt(kx)``
+    #: 2 sqrt(Lambda_ii), critical for the task-space inertia at HOME with the sphere tool (7.9, 3.4 and 4.2 kg;
+    #: 0.22, 0.46 and 0.001 kg m^2); the posture term 10 Nm/rad with the joints' damping ratio. Operational:
+    #: robosuite's OSC defaults (kp 150 1/s^2, limits to 300, critical damping 2 sqrt(kp)) and posture term
+    #: (10 Nm/rad); singular_damping 1e-3 1/kg, 1 % of Lambda^-1's smallest eigenvalue at HOME (0.1 1/kg)
+    cartesian_gains = {
+        "plain": {"kx": (500.0, 500.0, 500.0, 50.0, 50.0, 10.0),
+                  "kx_range": ((50.0, 50.0, 50.0, 5.0, 5.0, 1.0), (1000.0, 1000.0, 1000.0, 100.0, 100.0, 20.0)),
+                  "damping": (5.6, 3.7, 4.1, 0.93, 1.4, 0.063), "nullspace_kp": 10.0,
+                  "nullspace_kd": tuple(np.sqrt(10.0) * np.asarray(KUKA_DAMPING)), "singular_damping": 0.01},
+        "operational": {"kx": 150.0, "kx_range": (15.0, 300.0), "damping": 2.0, "nullspace_kp": 10.0,
+                        "nullspace_kd": tuple(np.sqrt(10.0) * np.asarray(KUKA_DAMPING)), "singular_damping": 1e-3},
+    }
     #: drawing the circle with the target force, over the episode after the approach. ``circle_progress``
     #: asks for motion: without it a tool pressed still on one point of the circle counts as solved (2 of 5
     #: episodes of a nominal-map policy at 60k steps did, at 0.001-0.01 m/s); the scripted controller, whose
@@ -326,6 +353,12 @@ class KukaCircleEnv(ImpedanceEnv):
                                      physicsClientId=cid)
         self._table = p.createMultiBody(0.0, shape, visual, physicsClientId=cid)
         self.tool_link = p.getNumJoints(robot, physicsClientId=cid) - 1  # the flange, or the stylus fixed to it
+        # the task point in the tool link's frame (calculateJacobian's localPosition too, as FD checks confirm)
+        self._task_point = (0.0, 0.0, 0.0 if self.tool == "sphere" else TOOL_OFFSET)
+        for joint, value in zip(joint_ids, HOME):
+            p.resetJointState(robot, joint, value, 0.0, physicsClientId=cid)
+        self._nominal_orientation = p.getLinkState(robot, self.tool_link, computeForwardKinematics=True,
+                                                   physicsClientId=cid)[5]
         self._zeros = [0.0] * 7
         self._force = 0.0
         self._other_contact = False
@@ -367,6 +400,21 @@ class KukaCircleEnv(ImpedanceEnv):
             x, y, z = state[4]
             return [x, y, z - SPHERE_TOOL_RADIUS], axis, state[6]
         return [x + TOOL_OFFSET * a for x, a in zip(state[4], axis)], axis, state[6]
+
+    def _task_kinematics(self, q: list[float]) -> tuple[list[float], np.ndarray]:
+        """The tool point and orientation (``task_axes``) and their Jacobian (6 x 7, world frame)."""
+        cid = self._client
+        state = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=True, physicsClientId=cid)
+        point = p.multiplyTransforms(state[4], state[5], self._task_point, (0.0, 0.0, 0.0, 1.0))[0]
+        rotation = rotation_vector(quaternion_multiply(state[5], quaternion_conjugate(self._nominal_orientation)))
+        linear, angular = p.calculateJacobian(self.robot, self.tool_link, self._task_point, list(q), self._zeros,
+                                              self._zeros, physicsClientId=cid)
+        return [*point, *rotation], np.array([*linear, *angular])
+
+    def _task_error(self, x_des: np.ndarray, x: list[float]) -> np.ndarray:
+        """Position error (m) and the rotation vector of ``R_des R^T`` (rad, world frame)."""
+        turn = quaternion_multiply(quaternion_of(x_des[3:]), quaternion_conjugate(quaternion_of(x[3:])))
+        return np.array([x_des[0] - x[0], x_des[1] - x[1], x_des[2] - x[2], *rotation_vector(turn)])
 
     def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Tool tip position (m, world frame, shape ``(3,)``) and tool axis (unit vector)."""

@@ -8,7 +8,9 @@ from sb3_vic.wrappers.control import (
                                       TorqueControl,
                                       VariableGainPD,
 )
+from sb3_vic.wrappers.cartesian import CARTESIAN_TARGET_MAPS, CartesianFixedGain, CartesianTargets, CartesianVariableGain
 from sb3_vic.wrappers.tracking import TrajectoryTrackingReward
 
-__all__ = ["TARGET_MAPS", "FixedGainPD", "ImpedanceAction", "PositionTargets", "TorqueControl",
+__all__ = ["CARTESIAN_TARGET_MAPS", "TARGET_MAPS", "CartesianFixedGain", "CartesianTargets", "CartesianVariableGain",
+           "FixedGainPD", "ImpedanceAction", "PositionTargets", "TorqueControl",
            "TrajectoryTrackingReward", "VariableGainPD"]

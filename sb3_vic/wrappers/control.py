@@ -44,13 +44,14 @@ TARGET_MAPS = ("range", "nominal", "relative", "incremental")
 class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
     """Base class: a flat ``[-1, 1]`` action of ``action_dim`` entries mapped onto a command.
 
-    Subclasses set :attr:`has_position_targets` and implement :meth:`command`.
+    Subclasses set :attr:`has_position_targets` and implement :meth:`command`; the action has
+    ``values_per_axis`` entries per controlled axis (``n_axes``: the joints, unless given).
     """
 
     has_position_targets: ClassVar[bool]
 
-    def __init__(self, env: gym.Env, joints_per_action: int, action_filter: float = 1.0,
-                 observe_filter: bool = False) -> None:
+    def __init__(self, env: gym.Env, values_per_axis: int, action_filter: float = 1.0,
+                 observe_filter: bool = False, n_axes: int | None = None) -> None:
         space = env.action_space
         if not (isinstance(space, spaces.Dict) and set(space.spaces) == COMMAND_KEY_SET):
             raise TypeError(f"{type(self).__name__} wraps an env whose action space is the impedance command "
@@ -62,7 +63,8 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         self.tau_max = np.asarray(space["tau_ff"].high, dtype=np.float64)
         self.n_joints = self.q_low.shape[0]
         self._zeros = np.zeros(self.n_joints)  # the env copies the command: safe to share
-        self.action_space = spaces.Box(-1.0, 1.0, (joints_per_action * self.n_joints,), dtype=np.float32)
+        self.n_axes = self.n_joints if n_axes is None else n_axes
+        self.action_space = spaces.Box(-1.0, 1.0, (values_per_axis * self.n_axes,), dtype=np.float32)
         if not (isinstance(action_filter, (int, float)) and not isinstance(action_filter, bool)
                 and 0.0 < action_filter <= 1.0):
             raise ValueError(f"action_filter is the low-pass's alpha, in (0, 1] (1: no filter), got {action_filter!r}")
@@ -136,7 +138,7 @@ class TorqueControl(ImpedanceAction):
 
     def __init__(self, env: gym.Env, action_filter: float = 1.0, observe_filter: bool = False) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, action_filter=action_filter, observe_filter=observe_filter)
-        super().__init__(env, joints_per_action=1, action_filter=action_filter, observe_filter=observe_filter)
+        super().__init__(env, values_per_axis=1, action_filter=action_filter, observe_filter=observe_filter)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         zeros = self._zeros
@@ -156,9 +158,9 @@ class PositionTargets(ImpedanceAction):
 
     has_position_targets = True
 
-    def __init__(self, env: gym.Env, joints_per_action: int, target_map: str, target_span: Any,
+    def __init__(self, env: gym.Env, values_per_axis: int, target_map: str, target_span: Any,
                  action_filter: float = 1.0, observe_filter: bool = False) -> None:
-        super().__init__(env, joints_per_action, action_filter, observe_filter)
+        super().__init__(env, values_per_axis, action_filter, observe_filter)
         if target_map not in TARGET_MAPS:
             raise ValueError(f"target_map must be one of {', '.join(map(repr, TARGET_MAPS))}, got {target_map!r}")
         self.target_map = target_map
@@ -283,41 +285,58 @@ class VariableGainPD(PositionTargets):
                                                  action_filter=action_filter, observe_filter=observe_filter)
         super().__init__(env, 2, target_map, target_span, action_filter, observe_filter)
         n = self.n_joints
-        try:
-            low, high = kp_range
-        except (TypeError, ValueError):
-            raise ValueError(f"kp_range must be a pair (low, high), got {kp_range!r}") from None
-        self.kp_low = per_joint("kp_range low", low, n, positive=True)
-        self.kp_high = per_joint("kp_range high", high, n, positive=True)
-        if np.any(self.kp_low >= self.kp_high):
-            raise ValueError(f"kp_range must have low < high, got {kp_range!r}")
+        self.kp_low, self.kp_high = gain_range("kp_range", kp_range, n)
         if damping is None:
             damping = self.get_wrapper_attr("damping_ratio")
         self.damping = per_joint("damping", damping, n, positive=False)
-        if scale not in ("log", "linear"):
-            raise ValueError(f"scale must be 'log' or 'linear', got {scale!r}")
-        self.scale = scale
+        self.scale = checked_scale(scale)
 
     def stiffness(self, a: np.ndarray) -> np.ndarray:
         """Stiffness (Nm/rad) for gain actions ``a`` in ``[-1, 1]^n``."""
-        u = 0.5 * (np.asarray(a) + 1.0)
-        if self.scale == "log":
-            return self.kp_low * (self.kp_high / self.kp_low) ** u
-        return self.kp_low + u * (self.kp_high - self.kp_low)
+        return mapped_gain(a, self.kp_low, self.kp_high, self.scale)
 
     def stiffness_action(self, kp: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
-        kp = np.clip(kp, self.kp_low, self.kp_high)
-        if self.scale == "log":
-            u = np.log(kp / self.kp_low) / np.log(self.kp_high / self.kp_low)
-        else:
-            u = (kp - self.kp_low) / (self.kp_high - self.kp_low)
-        return 2.0 * u - 1.0
+        return gain_action(kp, self.kp_low, self.kp_high, self.scale)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
         n = self.n_joints
         kp = self.stiffness(a[n:])
         return {"q_des": self.sent_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": self._zeros}
+
+
+def checked_scale(scale: str) -> str:
+    """``scale`` if it is ``"log"`` or ``"linear"``; ValueError otherwise."""
+    if scale not in ("log", "linear"):
+        raise ValueError(f"scale must be 'log' or 'linear', got {scale!r}")
+    return scale
+
+
+def gain_range(name: str, value: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The gain range ``name`` = ``(low, high)`` as two arrays of shape ``(n,)``; ValueError unless ``0 < low < high``."""
+    try:
+        low, high = value
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a pair (low, high), got {value!r}") from None
+    low, high = per_joint(f"{name} low", low, n, positive=True), per_joint(f"{name} high", high, n, positive=True)
+    if np.any(low >= high):
+        raise ValueError(f"{name} must have low < high, got {value!r}")
+    return low, high
+
+
+def mapped_gain(a: np.ndarray, low: np.ndarray, high: np.ndarray, scale: str) -> np.ndarray:
+    """Gains for actions ``a`` in ``[-1, 1]``: ``low * (high / low) ** u`` (``"log"``) or linear, ``u = (a + 1) / 2``."""
+    u = 0.5 * (np.asarray(a) + 1.0)
+    if scale == "log":
+        return low * (high / low) ** u
+    return low + u * (high - low)
+
+
+def gain_action(gain: np.ndarray, low: np.ndarray, high: np.ndarray, scale: str) -> np.ndarray:
+    """The inverse of :func:`mapped_gain`, clipped to ``[-1, 1]``."""
+    gain = np.clip(gain, low, high)
+    u = np.log(gain / low) / np.log(high / low) if scale == "log" else (gain - low) / (high - low)
+    return 2.0 * u - 1.0
 
 
 def per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:

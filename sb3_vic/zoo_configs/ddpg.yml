@@ -68,3 +68,34 @@ sb3_vic/KukaCircleStiffness-VariableGain-v0: *kuka
 default:
   <<: *hopper
   n_timesteps: !!float 1e5
+
+# The Cartesian ids share their joint-space counterpart's entry (CartesianFixedGain the FixedGain one,
+# CartesianVariableGain the VariableGain one): untuned for task space, so that a comparison changes only
+# the command space (docs/TASK_SPACE.md).
+sb3_vic/Hopper-CartesianFixedGain-v0: *hopper
+
+sb3_vic/Hopper-CartesianFixedGain-Tracking-v0: *hopper
+
+sb3_vic/Hopper-CartesianVariableGain-v0: *hopper
+
+sb3_vic/Hopper-CartesianVariableGain-Tracking-v0: *hopper
+
+sb3_vic/KukaCircle-CartesianFixedGain-v0: *kuka
+
+sb3_vic/KukaCircle-CartesianFixedGain-Tracking-v0: *kuka
+
+sb3_vic/KukaCircle-CartesianVariableGain-v0: *kuka
+
+sb3_vic/KukaCircle-CartesianVariableGain-Tracking-v0: *kuka
+
+sb3_vic/KukaCircleHeight-CartesianFixedGain-v0: *kuka
+
+sb3_vic/KukaCircleHeight-CartesianVariableGain-v0: *kuka
+
+sb3_vic/KukaCircleFriction-CartesianFixedGain-v0: *kuka
+
+sb3_vic/KukaCircleFriction-CartesianVariableGain-v0: *kuka
+
+sb3_vic/KukaCircleStiffness-CartesianFixedGain-v0: *kuka
+
+sb3_vic/KukaCircleStiffness-CartesianVariableGain-v0: *kuka

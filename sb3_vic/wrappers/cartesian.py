@@ -1,0 +1,224 @@
+"""The task-space family: fixed- and variable-gain Cartesian impedance, as the joint-space wrappers.
+
+Each maps a ``[-1, 1]`` action onto the task-space command ``{x_des, kx, dx}`` of a robot with a task
+space (``task_axes``; :mod:`sb3_vic.envs.task_space` holds the law, evaluated at every physics step).
+The policy commands the axes of ``axes`` (one of the robot's ``task_axis_sets``: the tool's position
+on the arm, the foot relative to the hip on the hopper); the robot's other task axes are held at the
+nominal pose with fixed gains (``held_kx``), as robosuite's OSC_POSITION holds the orientation.
+
+Targets follow one of three maps, in metres (radians on orientation axes), as the joint ones:
+
+- ``"nominal"``: ``x_nominal + a * target_span``, a box around the task point at the robot's
+  ``nominal_posture``, which must lie inside the robot's ``task_workspace``;
+- ``"relative"``: ``x + a * target_span`` around the measured task coordinates;
+- ``"incremental"``: ``x_des_prev + a * target_span`` around the previous target (the measured
+  coordinates at reset). The last two are clipped to the ``task_workspace``.
+
+The joint maps' ``"range"`` has no task-space counterpart (task axes have no limits of their own).
+Damping is tied to stiffness, ``dx = damping * sqrt(kx)`` per axis. Gains are in the law's form's units:
+N/m and Nm/rad in the plain form, 1/s^2 in the operational one; left at None they are the robot's
+``cartesian_gains`` for the form.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from sb3_vic.envs.task_space import FORMS, TaskSpaceLaw
+from sb3_vic.wrappers.control import ImpedanceAction, checked_scale, gain_action, gain_range, mapped_gain, per_joint
+
+CARTESIAN_TARGET_MAPS = ("nominal", "relative", "incremental")
+
+
+class CartesianTargets(ImpedanceAction):
+    """Base class of the Cartesian parametrisations: the first ``n_axes`` action entries are task-space targets.
+
+    Args:
+        axes: which of the robot's ``task_axis_sets`` the policy commands (default: its first).
+        form: the law's form, ``"plain"`` or ``"operational"`` (default: the robot's ``default_task_form``).
+        target_map: ``"nominal"``, ``"relative"`` or ``"incremental"`` (module docstring).
+        target_span: half-width of the map, m (rad on orientation axes), > 0, scalar or per commanded axis.
+        held_kx: the stiffness of the axes the policy does not command, scalar or per held axis (default:
+            the robot's ``cartesian_gains``).
+        damping: ``dx / sqrt(kx)``, >= 0, scalar or per task axis (default: the robot's).
+    """
+
+    has_position_targets = True
+
+    def __init__(self, env: gym.Env, values_per_axis: int, axes: str | None, form: str | None, target_map: str,
+                 target_span: Any, held_kx: Any, damping: Any, action_filter: float, observe_filter: bool) -> None:
+        robot = env.unwrapped
+        name = type(self).__name__
+        task_axes = getattr(robot, "task_axes", ())
+        if not task_axes:
+            raise TypeError(f"{name} needs a robot with a task space (task_axes and _task_kinematics), and "
+                            f"{type(robot).__name__} defines none")
+        sets = robot.task_axis_sets
+        axes = next(iter(sets)) if axes is None else axes
+        if axes not in sets:
+            raise ValueError(f"axes must be one of {', '.join(map(repr, sets))} for {type(robot).__name__}, got {axes!r}")
+        self.axes = np.array(sets[axes])
+        if len(self.axes) > robot.n_joints:
+            raise ValueError(f"axes={axes!r} commands {len(self.axes)} task axes, more than {type(robot).__name__}'s "
+                             f"{robot.n_joints} joints can move independently")
+        form = robot.default_task_form if form is None else form
+        if form not in FORMS:
+            raise ValueError(f"form must be one of {', '.join(map(repr, FORMS))}, got {form!r}")
+        self.form = form
+        super().__init__(env, values_per_axis, action_filter, observe_filter, n_axes=len(self.axes))
+        n_task = len(task_axes)
+        self.gains = robot.cartesian_gains[form]
+        self.held = np.setdiff1d(np.arange(n_task), self.axes)
+        self.x_low, self.x_high = (np.asarray(bound, dtype=np.float64) for bound in robot.task_workspace)
+        if target_map not in CARTESIAN_TARGET_MAPS:
+            hint = (" ('range' spans joint limits, which task axes do not have; a box around the nominal point is "
+                    "'nominal')" if target_map == "range" else "")
+            raise ValueError(f"target_map must be one of {', '.join(map(repr, CARTESIAN_TARGET_MAPS))} in task "
+                             f"space, got {target_map!r}{hint}")
+        self.target_map = target_map
+        if target_span is None:
+            raise ValueError(f"target_map={target_map!r} needs target_span (m, or rad on orientation axes; > 0, scalar "
+                             f"or {len(self.axes)} numbers)")
+        self.target_span = per_joint("target_span", target_span, len(self.axes), positive=True)
+        self.x_nominal = robot.task_coordinates(robot.nominal_posture)
+        low, high = self.x_low[self.axes], self.x_high[self.axes]
+        if target_map == "nominal":
+            box_low, box_high = self.x_nominal[self.axes] - self.target_span, self.x_nominal[self.axes] + self.target_span
+            outside = np.flatnonzero((box_low < low - 1e-9) | (box_high > high + 1e-9))
+            if outside.size:
+                names = [task_axes[self.axes[i]] for i in outside]
+                raise ValueError(f"the target box {np.round(self.x_nominal[self.axes], 4).tolist()} +- "
+                                 f"{target_span!r} leaves {type(robot).__name__}'s task_workspace "
+                                 f"[{low.tolist()}, {high.tolist()}] on axes {names}")
+        held_default = self.robot_gain("kx")[self.held]
+        self.held_kx = per_joint("held_kx", held_default if held_kx is None else held_kx, len(self.held), positive=True)
+        self.damping = per_joint("damping", self.gains["damping"] if damping is None else damping, n_task,
+                                 positive=False)
+        self.last_target: np.ndarray | None = None
+        n = robot.n_joints
+        robot.use_task_law(TaskSpaceLaw(form, per_joint("nullspace_kp", self.gains["nullspace_kp"], n, False),
+                                        per_joint("nullspace_kd", self.gains["nullspace_kd"], n, False),
+                                        float(self.gains["singular_damping"])))
+
+    def robot_gain(self, key: str, index: int | None = None) -> np.ndarray:
+        """The robot's default ``cartesian_gains[form][key]`` (``[key][index]`` for a range's end) on every task
+        axis, shape ``(n_task_axes,)``."""
+        value = self.gains[key] if index is None else self.gains[key][index]
+        return np.broadcast_to(np.asarray(value, dtype=np.float64), (len(self.unwrapped.task_axes),))
+
+    def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
+        self.last_target = None
+        obs, info = super().reset(**kwargs)
+        info["commanded_axes"] = self.axes.copy()
+        return obs, info
+
+    def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+        obs, reward, terminated, truncated, info = super().step(action)
+        info["commanded_axes"] = self.axes.copy()  # what metrics, figures and the tracking reward read of x_des and x
+        return obs, reward, terminated, truncated, info
+
+    def task_targets(self, a: np.ndarray) -> np.ndarray:
+        """Targets on the commanded axes (m or rad, shape ``(n_axes,)``) for actions ``a`` in ``[-1, 1]``."""
+        if self.target_map == "nominal":
+            return self.x_nominal[self.axes] + a * self.target_span
+        if self.target_map == "incremental" and self.last_target is not None:
+            base = self.last_target
+        else:
+            base = self.get_wrapper_attr("measured_x")[self.axes]
+        return np.clip(base + a * self.target_span, self.x_low[self.axes], self.x_high[self.axes])
+
+    def target_action(self, x_des: np.ndarray) -> np.ndarray:
+        """The inverse of :meth:`task_targets` (in the current state), clipped to ``[-1, 1]``."""
+        center = self.task_targets(np.zeros(len(self.axes)))
+        return np.clip((np.asarray(x_des) - center) / self.target_span, -1.0, 1.0)
+
+    def task_command(self, a: np.ndarray, kx: np.ndarray) -> dict[str, np.ndarray]:
+        """The command for target actions ``a`` and stiffness ``kx`` on the commanded axes; the held axes at
+        the nominal pose with ``held_kx``."""
+        self.last_target = self.task_targets(a)
+        x_des, stiffness = self.x_nominal.copy(), np.empty(len(self.x_nominal))
+        x_des[self.axes], stiffness[self.axes] = self.last_target, kx
+        stiffness[self.held] = self.held_kx
+        return {"x_des": x_des, "kx": stiffness, "dx": self.damping * np.sqrt(stiffness)}
+
+
+class CartesianFixedGain(CartesianTargets):
+    """Fixed-gain Cartesian impedance: the action is the task-space targets; ``kx`` is constant.
+
+    Args:
+        kx: stiffness of the commanded axes (N/m, Nm/rad; 1/s^2 in the operational form), > 0, scalar or per
+            commanded axis; default the robot's.
+        axes, form, target_map, target_span, held_kx, damping: see :class:`CartesianTargets`.
+        action_filter, observe_filter: as the joint parametrisations' (:mod:`sb3_vic.wrappers.control`).
+
+    Example:
+        >>> from sb3_vic.envs import HopperEnv
+        >>> env = CartesianFixedGain(HopperEnv(), target_map="nominal", target_span=0.05)
+        >>> env.action_space.shape, env.kx.tolist()
+        ((2,), [150.0, 750.0])
+    """
+
+    def __init__(self, env: gym.Env, kx: float | np.ndarray | None = None, axes: str | None = None,
+                 form: str | None = None, target_map: str = "relative", target_span: float | np.ndarray | None = None,
+                 held_kx: float | np.ndarray | None = None, damping: float | np.ndarray | None = None,
+                 action_filter: float = 1.0, observe_filter: bool = False) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, kx=kx, axes=axes, form=form, target_map=target_map,
+                                                 target_span=target_span, held_kx=held_kx, damping=damping,
+                                                 action_filter=action_filter, observe_filter=observe_filter)
+        super().__init__(env, 1, axes, form, target_map, target_span, held_kx, damping, action_filter, observe_filter)
+        self.kx = per_joint("kx", self.robot_gain("kx")[self.axes] if kx is None else kx, len(self.axes), positive=True)
+
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        return self.task_command(a, self.kx)
+
+
+class CartesianVariableGain(CartesianTargets):
+    """Variable-gain Cartesian impedance: the action is task-space targets and one stiffness per commanded axis.
+
+    The first ``n_axes`` entries are the targets, the last ``n_axes`` the stiffness, mapped onto ``kx_range``
+    on a log scale (``kx = low * (high / low) ** u``, ``u = (a + 1) / 2``) or linearly; ``dx = damping *
+    sqrt(kx)``.
+
+    Args:
+        kx_range: ``(low, high)``, scalars or per commanded axis, ``0 < low < high`` (N/m, Nm/rad; 1/s^2 in the
+            operational form); default the robot's.
+        scale: ``"log"`` (default) or ``"linear"``.
+        axes, form, target_map, target_span, held_kx, damping: see :class:`CartesianTargets`.
+        action_filter, observe_filter: as the joint parametrisations'.
+
+    Example:
+        >>> from sb3_vic.envs import HopperEnv
+        >>> env = CartesianVariableGain(HopperEnv(), target_map="nominal", target_span=0.05)
+        >>> env.action_space.shape
+        (4,)
+    """
+
+    def __init__(self, env: gym.Env, kx_range: tuple[Any, Any] | None = None, scale: str = "log",
+                 axes: str | None = None, form: str | None = None, target_map: str = "relative",
+                 target_span: float | np.ndarray | None = None, held_kx: float | np.ndarray | None = None,
+                 damping: float | np.ndarray | None = None, action_filter: float = 1.0,
+                 observe_filter: bool = False) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, kx_range=kx_range, scale=scale, axes=axes, form=form,
+                                                 target_map=target_map, target_span=target_span, held_kx=held_kx,
+                                                 damping=damping, action_filter=action_filter,
+                                                 observe_filter=observe_filter)
+        super().__init__(env, 2, axes, form, target_map, target_span, held_kx, damping, action_filter, observe_filter)
+        if kx_range is None:
+            kx_range = (self.robot_gain("kx_range", 0)[self.axes], self.robot_gain("kx_range", 1)[self.axes])
+        self.kx_low, self.kx_high = gain_range("kx_range", kx_range, len(self.axes))
+        self.scale = checked_scale(scale)
+
+    def stiffness(self, a: np.ndarray) -> np.ndarray:
+        """Stiffness of the commanded axes for gain actions ``a`` in ``[-1, 1]^n_axes``."""
+        return mapped_gain(a, self.kx_low, self.kx_high, self.scale)
+
+    def stiffness_action(self, kx: np.ndarray) -> np.ndarray:
+        """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
+        return gain_action(kx, self.kx_low, self.kx_high, self.scale)
+
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        n = len(self.axes)
+        return self.task_command(a[:n], self.stiffness(a[n:]))
