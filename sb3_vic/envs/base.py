@@ -36,7 +36,14 @@ import pybullet as p
 from gymnasium import spaces
 
 from sb3_vic.envs.actuators import ActuatorDraw, ActuatorModel
-from sb3_vic.envs.task_space import FORMS, TASK_COMMAND_KEY_SET, TASK_COMMAND_KEYS, HeldTaskCommand, TaskSpaceLaw, task_torque
+from sb3_vic.envs.task_space import (
+    FORMS,
+    TASK_COMMAND_KEY_SET,
+    TASK_COMMAND_KEYS,
+    HeldTaskCommand,
+    TaskSpaceLaw,
+    task_torque,
+)
 
 IDEAL_ACTUATOR = ActuatorDraw()
 

@@ -159,7 +159,8 @@ class HopperEnv(ImpedanceEnv):
     cartesian_gains = {
         "plain": {"kx": (150.0, 750.0), "kx_range": ((15.0, 75.0), (300.0, 1500.0)), "damping": (0.12, 0.56),
                   "nullspace_kp": 0.0, "nullspace_kd": 0.0, "singular_damping": 0.01},
-        "operational": {"kx": (3600.0, 11000.0), "kx_range": ((360.0, 1100.0), (7200.0, 22000.0)), "damping": (0.6, 2.2),
+        "operational": {"kx": (3600.0, 11000.0), "kx_range": ((360.0, 1100.0), (7200.0, 22000.0)),
+                        "damping": (0.6, 2.2),
                         "nullspace_kp": 0.0, "nullspace_kd": 0.0, "singular_damping": 1.0},
     }
     #: hopping: at least two hops per episode, of 0.1 m on average

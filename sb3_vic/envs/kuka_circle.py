@@ -240,15 +240,17 @@ class KukaCircleEnv(ImpedanceEnv):
     task_workspace = ((0.2, -0.6, 0.5, -1.0, -1.0, -1.0), (1.0, 0.6, 1.4, 1.0, 1.0, 1.0))
     default_task_form = "plain"
     #: plain: 500 N/m, 50 Nm/rad about the horizontal axes and 10 about the tool's (whose inertia is 0.001 kg m^2,
-    #: as joint a7's Kp 10), the variable range 1/10 to 2x of it (as the joint one); damping ``dx / sqrt(kx)``
-    #: 2 sqrt(Lambda_ii), critical for the task-space inertia at HOME with the sphere tool (7.9, 3.4 and 4.2 kg;
-    #: 0.22, 0.46 and 0.001 kg m^2); the posture term 10 Nm/rad with the joints' damping ratio. Operational:
-    #: robosuite's OSC defaults (kp 150 1/s^2, limits to 300, critical damping 2 sqrt(kp)) and posture term
-    #: (10 Nm/rad); singular_damping 1e-3 1/kg, 1 % of Lambda^-1's smallest eigenvalue at HOME (0.1 1/kg)
+    #: as joint a7's Kp 10), the variable range 1/10 to 2x of it (as the joint one); damping ``dx / sqrt(kx)`` 2
+    #: (0.5 and 0.05 on the rotations): critical damping of the task-space inertia at HOME (2 sqrt(Lambda_ii): 5.6,
+    #: 3.7, 4.1, 0.93, 1.4, 0.063) chattered at the physics rate through the light wrist (a6 flipping between
+    #: +-38 Nm every 2 ms step), these did not, and pressed with K d to 0.3 % (docs/TASK_SPACE.md); the posture
+    #: term 10 Nm/rad with the joints' damping ratio. Operational: robosuite's OSC defaults (kp 150 1/s^2, limits
+    #: to 300, critical damping 2 sqrt(kp)) and posture term (10 Nm/rad); singular_damping 1e-3 1/kg, 1 % of
+    #: Lambda^-1's smallest eigenvalue at HOME (0.1 1/kg)
     cartesian_gains = {
         "plain": {"kx": (500.0, 500.0, 500.0, 50.0, 50.0, 10.0),
                   "kx_range": ((50.0, 50.0, 50.0, 5.0, 5.0, 1.0), (1000.0, 1000.0, 1000.0, 100.0, 100.0, 20.0)),
-                  "damping": (5.6, 3.7, 4.1, 0.93, 1.4, 0.063), "nullspace_kp": 10.0,
+                  "damping": (2.0, 2.0, 2.0, 0.5, 0.5, 0.05), "nullspace_kp": 10.0,
                   "nullspace_kd": tuple(np.sqrt(10.0) * np.asarray(KUKA_DAMPING)), "singular_damping": 0.01},
         "operational": {"kx": 150.0, "kx_range": (15.0, 300.0), "damping": 2.0, "nullspace_kp": 10.0,
                         "nullspace_kd": tuple(np.sqrt(10.0) * np.asarray(KUKA_DAMPING)), "singular_damping": 1e-3},

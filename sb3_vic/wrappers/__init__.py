@@ -1,5 +1,11 @@
 """Action parametrisations and the trajectory-tracking reward, as Gymnasium wrappers."""
 
+from sb3_vic.wrappers.cartesian import (
+                                      CARTESIAN_TARGET_MAPS,
+                                      CartesianFixedGain,
+                                      CartesianTargets,
+                                      CartesianVariableGain,
+)
 from sb3_vic.wrappers.control import (
                                       TARGET_MAPS,
                                       FixedGainPD,
@@ -8,7 +14,6 @@ from sb3_vic.wrappers.control import (
                                       TorqueControl,
                                       VariableGainPD,
 )
-from sb3_vic.wrappers.cartesian import CARTESIAN_TARGET_MAPS, CartesianFixedGain, CartesianTargets, CartesianVariableGain
 from sb3_vic.wrappers.tracking import TrajectoryTrackingReward
 
 __all__ = ["CARTESIAN_TARGET_MAPS", "TARGET_MAPS", "CartesianFixedGain", "CartesianTargets", "CartesianVariableGain",

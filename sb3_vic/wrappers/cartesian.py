@@ -59,7 +59,8 @@ class CartesianTargets(ImpedanceAction):
         sets = robot.task_axis_sets
         axes = next(iter(sets)) if axes is None else axes
         if axes not in sets:
-            raise ValueError(f"axes must be one of {', '.join(map(repr, sets))} for {type(robot).__name__}, got {axes!r}")
+            raise ValueError(f"axes must be one of {', '.join(map(repr, sets))} for {type(robot).__name__}, "
+                             f"got {axes!r}")
         self.axes = np.array(sets[axes])
         if len(self.axes) > robot.n_joints:
             raise ValueError(f"axes={axes!r} commands {len(self.axes)} task axes, more than {type(robot).__name__}'s "
@@ -86,7 +87,8 @@ class CartesianTargets(ImpedanceAction):
         self.x_nominal = robot.task_coordinates(robot.nominal_posture)
         low, high = self.x_low[self.axes], self.x_high[self.axes]
         if target_map == "nominal":
-            box_low, box_high = self.x_nominal[self.axes] - self.target_span, self.x_nominal[self.axes] + self.target_span
+            centre = self.x_nominal[self.axes]
+            box_low, box_high = centre - self.target_span, centre + self.target_span
             outside = np.flatnonzero((box_low < low - 1e-9) | (box_high > high + 1e-9))
             if outside.size:
                 names = [task_axes[self.axes[i]] for i in outside]

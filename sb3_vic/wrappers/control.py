@@ -313,7 +313,8 @@ def checked_scale(scale: str) -> str:
 
 
 def gain_range(name: str, value: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """The gain range ``name`` = ``(low, high)`` as two arrays of shape ``(n,)``; ValueError unless ``0 < low < high``."""
+    """The gain range ``name`` = ``(low, high)`` as two arrays of shape ``(n,)``; ValueError unless
+    ``0 < low < high``."""
     try:
         low, high = value
     except (TypeError, ValueError):
@@ -325,7 +326,8 @@ def gain_range(name: str, value: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def mapped_gain(a: np.ndarray, low: np.ndarray, high: np.ndarray, scale: str) -> np.ndarray:
-    """Gains for actions ``a`` in ``[-1, 1]``: ``low * (high / low) ** u`` (``"log"``) or linear, ``u = (a + 1) / 2``."""
+    """Gains for actions ``a`` in ``[-1, 1]``: ``low * (high / low) ** u`` (``"log"``) or linear,
+    ``u = (a + 1) / 2``."""
     u = 0.5 * (np.asarray(a) + 1.0)
     if scale == "log":
         return low * (high / low) ** u
