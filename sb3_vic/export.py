@@ -19,8 +19,12 @@ Writes to ``RUN_DIR/export/`` (or ``--out``):
   and the files' inputs and outputs.
 
 The robot runs ``tau = kp (q_des - q) - kd dq + tau_ff`` at its physics rate, holding the
-command for ``decimation`` physics steps. Every file is written atomically. Only models of the
-PyTorch backend (``--backend sb3``) can be exported.
+command for ``decimation`` physics steps. A Cartesian parametrisation's files output the task-space
+command instead, ``(obs, x) -> (x_des, kx, dx)`` (one entry per task axis, held axes included), with ``x``
+the measured task coordinates (``"relative"``) or the previous ``x_des`` (``"incremental"``); its
+``policy.json`` states the task frame, the law and its form (:mod:`sb3_vic.envs.task_space`).
+
+Every file is written atomically. Only models of the PyTorch backend (``--backend sb3``) can be exported.
 """
 
 from __future__ import annotations
@@ -44,10 +48,11 @@ from sb3_vic import runs
 from sb3_vic.algos import algo_class
 from sb3_vic.config import ConfigError
 from sb3_vic.registration import resolve_env_id, variant_of
-from sb3_vic.wrappers import FixedGainPD, PositionTargets, VariableGainPD
+from sb3_vic.wrappers import CartesianFixedGain, CartesianTargets, FixedGainPD, PositionTargets, VariableGainPD
 from sb3_vic.wrappers.control import ImpedanceAction
 
 OUTPUTS = ("q_des", "kp", "kd", "tau_ff")
+CARTESIAN_OUTPUTS = ("x_des", "kx", "dx")
 FILES = ("policy.pt", "policy.onnx", "policy.json")
 #: what the files' ``q`` input is, per target map (the others ignore it)
 BASE_OF_MAP = {"relative": "measured joint positions, rad",
@@ -130,6 +135,49 @@ class ImpedancePolicy(nn.Module):
         return q_des, kp, self.damping * torch.sqrt(kp), zeros
 
 
+class CartesianImpedancePolicy(ImpedancePolicy):
+    """An :class:`ImpedancePolicy` whose map is a Cartesian parametrisation's: ``(obs, x) -> (x_des, kx, dx)``
+    over every task axis (the held ones at the nominal pose), float64, shape ``(batch, n_task_axes)``."""
+
+    def __init__(self, actor: nn.Module, control: CartesianTargets, *normalization: Any) -> None:
+        super().__init__(actor, control, *normalization)
+        f64 = {"dtype": torch.float64}
+        self.n = len(control.axes)
+        n_task = len(control.x_nominal)
+        select = np.zeros((self.n, n_task))  # commanded values @ select puts them on their task axes
+        select[np.arange(self.n), control.axes] = 1.0
+        held_x, held_kx = control.x_nominal.copy(), np.zeros(n_task)
+        held_x[control.axes] = 0.0
+        held_kx[control.held] = control.held_kx
+        self.relative = control.target_map in ("relative", "incremental")
+        self.variable = not isinstance(control, CartesianFixedGain)
+        self.log_scale = self.variable and control.scale == "log"
+        fixed_kx = np.zeros(self.n) if self.variable else control.kx
+        low, high = (control.kx_low, control.kx_high) if self.variable else (np.ones(self.n), np.ones(self.n))
+        for name, value in (("select", select), ("held_x", held_x), ("held_kx", held_kx),
+                            ("x_low", control.x_low[control.axes]), ("x_high", control.x_high[control.axes]),
+                            ("x_center", control.x_nominal[control.axes]), ("target_span", control.target_span),
+                            ("kx", fixed_kx), ("kx_low", low), ("kx_high", high), ("damping", control.damping)):
+            self.register_buffer(name, torch.as_tensor(value, **f64))
+
+    def command(self, a: torch.Tensor, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """``(x_des, kx, dx)`` of an action batch ``a`` and the map's base ``x`` (all task axes)."""
+        targets = a[:, :self.n] * self.target_span
+        if self.relative:
+            base = x @ self.select.T
+            targets = torch.minimum(torch.maximum(base + targets, self.x_low), self.x_high)
+        else:
+            targets = self.x_center + targets + 0.0 * x @ self.select.T  # read x whatever the map
+        if self.variable:
+            u = 0.5 * (a[:, self.n:] + 1.0)
+            kx = (self.kx_low * torch.pow(self.kx_high / self.kx_low, u) if self.log_scale
+                  else self.kx_low + u * (self.kx_high - self.kx_low))
+        else:
+            kx = 0.0 * targets + self.kx
+        x_des, stiffness = self.held_x + targets @ self.select, self.held_kx + kx @ self.select
+        return x_des, stiffness, self.damping * torch.sqrt(stiffness)
+
+
 class FilteredImpedancePolicy(nn.Module):
     """An :class:`ImpedancePolicy` behind the run's action filter, whose state the caller keeps.
 
@@ -196,7 +244,8 @@ def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy
     ``stats`` (VecNormalize)."""
     control = unwrap_wrapper(env, ImpedanceAction)
     normalization = () if stats is None else (stats.obs_rms.mean, stats.obs_rms.var, stats.clip_obs, stats.epsilon)
-    policy = ImpedancePolicy(DeterministicActor(model), control, *normalization)
+    family = CartesianImpedancePolicy if isinstance(control, CartesianTargets) else ImpedancePolicy
+    policy = family(DeterministicActor(model), control, *normalization)
     if control.action_filter < 1.0:
         return FilteredImpedancePolicy(policy, control.action_filter, control.observe_filter).eval()
     return policy.eval()
@@ -213,6 +262,8 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
     robot, control = env.unwrapped, unwrap_wrapper(env, ImpedanceAction)
     task, parametrisation, tracking = variant_of(config["env_id"])
     gains: dict[str, Any]
+    if isinstance(control, CartesianTargets):
+        return cartesian_description(config, env, normalized)
     if isinstance(control, FixedGainPD):
         gains = {"kp": control.kp.tolist(), "kd": control.kd.tolist()}
     elif isinstance(control, VariableGainPD):
@@ -249,6 +300,60 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
     }
 
 
+def cartesian_description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[str, Any]:
+    """``policy.json`` of a Cartesian parametrisation: the task frame, the law and its form, the gains."""
+    robot, control = env.unwrapped, unwrap_wrapper(env, CartesianTargets)
+    task, parametrisation, tracking = variant_of(config["env_id"])
+    axes = [robot.task_axes[i] for i in control.axes]
+    if isinstance(control, CartesianFixedGain):
+        gains: dict[str, Any] = {"kx": control.kx.tolist()}
+    else:
+        gains = {"kx_range": [control.kx_low.tolist(), control.kx_high.tolist()], "kx_scale": control.scale}
+    n_task = len(robot.task_axes)
+    base = {"relative": "the measured task coordinates", "incremental": "the previous step's x_des output (the "
+            "measured task coordinates at the first step)"}.get(control.target_map, "ignored (any values)")
+    robot_obs = ("the robot's raw observation, without the filter's state (the files append action_prev)"
+                 if control.observe_filter else "the env's raw observation")
+    inputs = {"obs": f"float32 (batch, {robot_observation_width(env)}): {robot_obs}",
+              "x": f"float64 (batch, {n_task}): {base}"}
+    outputs = {name: f"float64 (batch, {n_task})" for name in CARTESIAN_OUTPUTS}
+    if control.action_filter < 1.0:
+        width = control.action_space.shape[0]
+        inputs["action_prev"] = (f"float64 (batch, {width}): the previous step's action output, NaN at an "
+                                 "episode's first step (whose action passes unfiltered)")
+        outputs["action"] = f"float64 (batch, {width}): the filtered action in [-1, 1], the next action_prev"
+    law = robot.task_law
+    plain = law.form == "plain"
+    return {
+        "env_id": config["env_id"], "env_kwargs": config.get("env_kwargs", {}), "algo": config["algo"],
+        "task": task, "parametrisation": parametrisation, "tracking_reward": tracking,
+        "joint_names": list(robot.joint_names), "task_axes": list(robot.task_axes), "commanded_axes": axes,
+        "task_frame": robot.task_frame,
+        "units": {"x_des": "m (rad on orientation axes)", "kx": "N/m, Nm/rad" if plain else "1/s^2",
+                  "dx": "N s/m, Nm s/rad" if plain else "1/s", "x": "m (rad on orientation axes)"},
+        "form": law.form,
+        "law": ("F = kx (x_des - x) - dx J dq; tau = clip(J^T " + ("F" if plain else "Lambda F")
+                + " + N (nullspace_kp (q_nominal - q) - nullspace_kd dq) + gravity(q), -tau_max, tau_max) at "
+                "physics_rate_hz with J PyBullet's Jacobian of the task point; " + (
+                    "N = I - J^T (J J^T + singular_damping^2 I)^-1 J" if plain else
+                    "Lambda = (J M^-1 J^T + singular_damping I)^-1, N = I - J^T Lambda J M^-1")
+                + "; orientation errors are the rotation vector of R_des R^T; where max_joint_velocity_rad_s is set, "
+                "a joint driven the way it moves gets at most tau_max (1 - |dq| / max_joint_velocity_rad_s)"),
+        "max_joint_velocity_rad_s": robot.max_joint_velocity,
+        "nullspace_kp": law.nullspace_kp.tolist(), "nullspace_kd": law.nullspace_kd.tolist(),
+        "singular_damping": law.singular_damping, "q_nominal_rad": list(robot.nominal_posture),
+        "physics_dt_s": robot.physics_dt, "physics_rate_hz": 1.0 / robot.physics_dt, "decimation": robot.decimation,
+        "policy_rate_hz": 1.0 / robot.dt, "tau_max_nm": robot.tau_max.tolist(),
+        "target_map": control.target_map, "target_span": control.target_span.tolist(),
+        "task_workspace": [control.x_low.tolist(), control.x_high.tolist()],
+        "held_axes": [robot.task_axes[i] for i in control.held], "held_kx": control.held_kx.tolist(),
+        "x_nominal": control.x_nominal.tolist(), "gains": gains, "damping_ratio": control.damping.tolist(),
+        "dx": "damping_ratio * sqrt(kx)", "observation_normalization_included": normalized,
+        "action_filter_alpha": control.action_filter, "observe_filter": control.observe_filter,
+        "inputs": inputs, "outputs": outputs,
+    }
+
+
 def export(run_dir: Path, out: Path | None = None, model_name: str = "final_model.zip") -> Path:
     """Write ``policy.pt``, ``policy.onnx`` and ``policy.json`` of ``run_dir``'s model to ``out``; return ``out``."""
     config, model, env, stats = load_run(run_dir, model_name)
@@ -259,6 +364,7 @@ def export(run_dir: Path, out: Path | None = None, model_name: str = "final_mode
         about = {"model": model_name, **description(config, env, stats is not None)}
         inputs = {"obs": torch.zeros(1, robot_observation_width(env), dtype=torch.float32),
                   "q": torch.zeros(1, env.unwrapped.n_joints, dtype=torch.float64),
+                  "x": torch.zeros(1, len(env.unwrapped.task_axes), dtype=torch.float64),
                   "action_prev": torch.zeros(1, env.action_space.shape[0], dtype=torch.float64)}
         inputs = {name: inputs[name] for name in about["inputs"]}
         example = tuple(inputs.values())

@@ -245,3 +245,86 @@ def test_non_finite_task_commands_raise():
     with pytest.raises(ValueError, match="task-space command entries must be finite"):
         env.unwrapped.step({"x_des": np.array([0.0, np.inf]), "kx": np.ones(2), "dx": np.ones(2)})
     env.close()
+
+
+@pytest.mark.parametrize(("env_id", "env_kwargs"), [
+    ("KukaCircle-CartesianVariableGain-v0", {"decimation": 1, "target_map": "relative"}),
+    ("Hopper-CartesianFixedGain-v0", {"decimation": 1, "form": "operational"}),  # nominal map, action filter
+])
+def test_the_exported_command_through_the_stated_law_gives_the_envs_torques(tmp_path, env_id, env_kwargs):
+    """The files output the task-space command the env ran (to 1e-5), and that command through the law as
+    policy.json states it, with PyBullet's Jacobian, gives the torque the env applied (decimation 1: the
+    torque of the one physics step, at the state before it)."""
+    import json
+
+    import onnxruntime as ort
+
+    from sb3_vic.evaluation import load_policy
+    from sb3_vic.export import export
+    from sb3_vic.training import TrainOptions, run_config, train
+
+    config = run_config("td3", env_id, seed=0, env_kwargs=env_kwargs,
+                        overrides={"n_timesteps": 300, "learning_starts": 100, "batch_size": 32})
+    train(config, tmp_path / "run", TrainOptions(eval_freq=-1, checkpoint_freq=-1, progress_bar=False))
+    out = export(tmp_path / "run")
+    about = json.loads((out / "policy.json").read_text())
+    assert list(about["outputs"])[:3] == ["x_des", "kx", "dx"] and about["form"] == env_kwargs.get("form", "plain")
+    session = ort.InferenceSession(str(out / "policy.onnx"))
+    model, loaded_id, kwargs, _ = load_policy(tmp_path / "run" / "final_model.zip", None, {})
+    env = gym.make(loaded_id, **kwargs)
+    robot = env.unwrapped
+    obs, _ = env.reset(seed=0)
+    action_prev = np.full((1, env.action_space.shape[0]), np.nan)
+    cid, body = robot._client, robot.robot
+    for _ in range(100):
+        q, dq = (np.array(v) for v in robot._joint_lists())
+        x = robot.measured_x
+        feeds = {"obs": obs[None].astype(np.float32), "x": x[None]}
+        if "action_prev" in about["inputs"]:
+            feeds["action_prev"] = action_prev
+        outputs = session.run(None, feeds)
+        x_des, kx, dx = (o[0] for o in outputs[:3])
+        if "action_prev" in about["inputs"]:
+            action_prev = outputs[3]
+        # the stated law, from PyBullet's own Jacobian and mass matrix at this state
+        n = robot.n_joints
+        zeros = [0.0] * (7 if n == 7 else 3)  # one per degree of freedom: the hopper's slider too
+        if n == 7:
+            linear, angular = p.calculateJacobian(body, robot.tool_link, robot._task_point, q.tolist(), zeros, zeros,
+                                                  physicsClientId=cid)
+            jacobian = np.array([*linear, *angular])
+            mass = np.asarray(p.calculateMassMatrix(body, q.tolist(), physicsClientId=cid))
+            gravity = np.asarray(p.calculateInverseDynamics(body, q.tolist(), zeros, zeros, physicsClientId=cid))
+        else:
+            linear, _ = p.calculateJacobian(body, robot._foot, (0.0, 0.0, 0.0), [0.0, *q], zeros, zeros,
+                                            physicsClientId=cid)
+            jacobian = np.array([linear[0][1:], linear[2][1:]])
+            mass = np.asarray(p.calculateMassMatrix(body, [0.0, *q], physicsClientId=cid))[1:, 1:]
+            gravity = np.zeros(2)
+        error = robot._task_error(x_des, x.tolist())
+        force = kx * error - dx * (jacobian @ dq)
+        posture = (np.asarray(about["nullspace_kp"]) * (np.asarray(about["q_nominal_rad"]) - q)
+                   - np.asarray(about["nullspace_kd"]) * dq)
+        damping, eye = about["singular_damping"], np.eye(len(force))
+        if about["form"] == "plain":
+            inverse = jacobian.T @ np.linalg.inv(jacobian @ jacobian.T + damping ** 2 * eye)
+            tau = jacobian.T @ force + (np.eye(n) - jacobian.T @ inverse.T) @ posture
+        else:
+            task_inertia = np.linalg.inv(jacobian @ np.linalg.inv(mass) @ jacobian.T + damping * eye)
+            tau = (jacobian.T @ task_inertia @ force
+                   + (np.eye(n) - jacobian.T @ task_inertia @ jacobian @ np.linalg.inv(mass)) @ posture)
+        tau, limit = tau + gravity, np.asarray(about["tau_max_nm"])
+        if about["max_joint_velocity_rad_s"] is not None:  # the torque-speed envelope, when driving
+            driving = tau * dq > 0
+            speed_share = np.abs(dq) / about["max_joint_velocity_rad_s"]
+            limit = np.where(driving, limit * np.maximum(0.0, 1 - speed_share), limit)
+        tau = np.clip(tau, -limit, limit)
+        action, _ = model.predict(obs, deterministic=True)
+        obs, _, terminated, truncated, info = env.step(action)
+        for exported, ran in ((x_des, info["x_des"]), (kx, info["kx"]), (dx, info["dx"])):
+            np.testing.assert_allclose(exported, ran, rtol=1e-5, atol=1e-7)
+        np.testing.assert_allclose(info["tau"], tau, rtol=1e-4, atol=1e-5)
+        if terminated or truncated:
+            obs, _ = env.reset()
+            action_prev = np.full_like(action_prev, np.nan)
+    env.close()

@@ -126,6 +126,8 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     solved_criteria: ClassVar[dict[str, tuple[str, float]]]
     #: the task-space axes' names (the task-space command has one entry per axis); empty: no task space
     task_axes: ClassVar[tuple[str, ...]] = ()
+    #: what the task coordinates are, in words (policy.json of an exported Cartesian policy states it)
+    task_frame: ClassVar[str] = ""
     #: the task axes a Cartesian parametrisation can command (its ``axes`` kwarg), by name, the first the default;
     #: the other axes are held at the nominal pose with fixed gains
     task_axis_sets: ClassVar[dict[str, tuple[int, ...]]] = {}

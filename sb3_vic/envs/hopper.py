@@ -144,6 +144,8 @@ class HopperEnv(ImpedanceEnv):
     default_run_minutes = {"sb3": 22.0}
     #: the foot's centre relative to the hip in the leg's plane (world x forward, z up; m)
     task_axes = ("x", "z")
+    task_frame = ("the foot's centre minus the hip axis's point, in the world's x (forward) and z (up), m; the leg "
+                  "swings about the world's y axis")
     task_axis_sets = {"foot": (0, 1)}
     #: within the leg's reach (0.32 m stretched) and clear of the body: the straight knee (z = -0.32) is reachable
     task_workspace = ((-0.25, -0.32), (0.25, -0.08))
@@ -425,7 +427,7 @@ class HopperEnv(ImpedanceEnv):
         from sb3_vic import plots
 
         figures = {"impedance_profile.png": plots.impedance_profile(next(iter(episodes.values())), dt,
-                                                                    list(cls.joint_names))}
+                                                                    list(cls.joint_names), list(cls.task_axes))}
         if len(episodes) > 1:
             figures["comparison.png"] = plots.hopper_comparison(episodes, dt)
         return figures

@@ -233,6 +233,9 @@ class KukaCircleEnv(ImpedanceEnv):
     #: the tool point (the sphere's centre; on the flange, its face's centre; m, world frame) and the tool's
     #: orientation relative to the nominal posture's (the rotation vector of R R_nominal^T, rad, world frame)
     task_axes = ("x", "y", "z", "rx", "ry", "rz")
+    task_frame = ("x, y, z: the tool point in the world frame (the arm's base at (0, 0, 0.5) m), m; rx, ry, rz: the "
+                  "rotation vector of R R_nominal^T (world frame, rad), R_nominal the tool's orientation at "
+                  "nominal_posture (pointing down)")
     #: ``"position"`` (default): the policy commands the tool point and the orientation is held at the nominal
     #: one by its own stiffness (robosuite's OSC_POSITION); ``"pose"``: the policy commands both
     task_axis_sets = {"position": (0, 1, 2), "pose": (0, 1, 2, 3, 4, 5)}
@@ -539,8 +542,14 @@ class KukaCircleEnv(ImpedanceEnv):
 
     @classmethod
     def episode_figures(cls, episodes: dict[str, list[dict[str, Any]]], dt: float) -> dict[str, Any]:
-        """``table_force.png``: the normal force against the target, one line per policy."""
+        """``table_force.png``: the normal force against the target, one line per policy; under a Cartesian
+        parametrisation also ``impedance_profile.png``, the first policy's Cartesian stiffness profile (the tool
+        point against its targets and the stiffness of each commanded axis)."""
         from sb3_vic import plots
 
-        target = next(iter(episodes.values()))[0]["target_force"]
-        return {"table_force.png": plots.table_force(episodes, dt, target)}
+        first = next(iter(episodes.values()))
+        figures = {"table_force.png": plots.table_force(episodes, dt, first[0]["target_force"])}
+        if "kx" in first[0]:
+            figures["impedance_profile.png"] = plots.impedance_profile(first, dt, list(cls.joint_names),
+                                                                       list(cls.task_axes))
+        return figures
