@@ -1,12 +1,15 @@
-"""A scripted (not learned) circle-drawing controller for the KUKA task, through the variable-gain command.
+"""A scripted (not learned) circle-drawing controller for the KUKA task, through a variable-gain command.
 
     python -m sb3_vic.scripted --env sb3_vic/KukaCircleHeight-VariableGain-v0 --episodes 5
+    python -m sb3_vic.scripted --env sb3_vic/KukaCircleHeight-CartesianVariableGain-v0 --episodes 5
 
 Each env step it aims the tool tip a little ahead along the circle, below the table surface
 by a depth that an integral loop on the measured force adjusts until the normal force is on
-target; inverse kinematics turns that point (tool pointing down) into joint targets, sent
-with fixed stiffness through :class:`~sb3_vic.wrappers.VariableGainPD`. It shows the task is
-solvable and sets the reward's scale.
+target. Through :class:`~sb3_vic.wrappers.VariableGainPD`, inverse kinematics turns that point
+(tool pointing down) into joint targets, sent with fixed stiffness; through a Cartesian
+parametrisation (:class:`~sb3_vic.wrappers.CartesianVariableGain` or
+:class:`~sb3_vic.wrappers.CartesianFixedGain`) the point itself is the target, the orientation held
+down by the law. It shows the task is solvable and sets the reward's scale.
 """
 
 from __future__ import annotations
@@ -23,39 +26,41 @@ from stable_baselines3.common.env_util import unwrap_wrapper
 import sb3_vic  # noqa: F401  (registers the ids)
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.envs.kuka_circle import HOME, LWR_JOINT_LIMITS, KukaCircleEnv
-from sb3_vic.wrappers import VariableGainPD
+from sb3_vic.wrappers import CartesianTargets, CartesianVariableGain, VariableGainPD
 
 DOWN = (1.0, 0.0, 0.0, 0.0)  # quaternion (x, y, z, w): the tool's z axis pointing straight down
 
 
 class CircleController:
-    """Maps the env's state to a ``VariableGainPD`` action that draws the circle with the target force.
+    """Maps the env's state to an action that draws the circle with the target force.
 
     Args:
-        env: a ``KukaCircle*-VariableGain-v0`` env (any wrappers around it).
+        env: a ``KukaCircle*-VariableGain-v0`` or ``KukaCircle*-Cartesian*-v0`` env (any wrappers around it).
         hover_height: if set, hover this far (m) above the table instead of pressing.
         lookahead: how far ahead along the circle the target leads, s.
         force_gain: integral gain of the depth loop, m per N s.
-        stiffness_scale: joint stiffness as a fraction of the range, log scale 0-1.
+        stiffness_scale: stiffness as a fraction of the range, log scale 0-1 (the variable parametrisations).
     """
 
     def __init__(self, env: gym.Env, hover_height: float | None = None, lookahead: float = 0.15,
                  force_gain: float = 0.02, stiffness_scale: float = 0.6) -> None:
-        control = unwrap_wrapper(env, VariableGainPD)
+        control = unwrap_wrapper(env, VariableGainPD) or unwrap_wrapper(env, CartesianTargets)
         if control is None or not isinstance(env.unwrapped, KukaCircleEnv):
-            raise TypeError("CircleController drives a KukaCircle env through VariableGainPD "
-                            "(an id like sb3_vic/KukaCircle-VariableGain-v0)")
-        self.control: VariableGainPD = control
+            raise TypeError("CircleController drives a KukaCircle env through VariableGainPD or a Cartesian "
+                            "parametrisation (an id like sb3_vic/KukaCircle-VariableGain-v0 or "
+                            "sb3_vic/KukaCircle-CartesianVariableGain-v0)")
+        self.control: VariableGainPD | CartesianTargets = control
         self.robot: KukaCircleEnv = env.unwrapped
         self.hover_height, self.lookahead, self.force_gain = hover_height, lookahead, force_gain
-        self.gain_action = np.full(self.robot.n_joints, 2.0 * stiffness_scale - 1.0)
+        variable = isinstance(control, (VariableGainPD, CartesianVariableGain))
+        self.gain_action = np.full(control.n_axes if variable else 0, 2.0 * stiffness_scale - 1.0)
         self.depth = 0.0
 
     def reset(self) -> None:
         self.depth = 0.0
 
     def __call__(self) -> np.ndarray:
-        """The action for the env's current state, shape ``(2 * 7,)``."""
+        """The action for the env's current state, shape ``(2 * 7,)`` (joint), ``(2 * 3,)`` or ``(3,)`` (Cartesian)."""
         robot = self.robot
         tip, _ = robot.tool_pose()
         cx, cy, radius = robot.circle
@@ -71,6 +76,11 @@ class CircleController:
             z = robot.table_height - self.depth
         target = np.array([cx + radius * np.cos(angle), cy + radius * np.sin(angle), z])
         frame = target + np.array([0.0, 0.0, robot.tip_below_frame])  # the tool link's frame sits above the tip
+        if isinstance(self.control, CartesianTargets):  # the task point is the tool link's frame: no IK
+            x_des = self.control.x_nominal.copy()  # the nominal orientation (pointing down) on orientation axes
+            x_des[:3] = frame
+            targets = self.control.target_action(x_des[self.control.axes])
+            return np.concatenate([targets, self.gain_action]).astype(np.float32)
         q_des = p.calculateInverseKinematics(
             robot.robot, robot.tool_link, frame.tolist(), DOWN, lowerLimits=(-LWR_JOINT_LIMITS).tolist(),
             upperLimits=LWR_JOINT_LIMITS.tolist(), jointRanges=(2 * LWR_JOINT_LIMITS).tolist(),

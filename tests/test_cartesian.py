@@ -328,3 +328,12 @@ def test_the_exported_command_through_the_stated_law_gives_the_envs_torques(tmp_
             obs, _ = env.reset()
             action_prev = np.full_like(action_prev, np.nan)
     env.close()
+
+
+@pytest.mark.parametrize("control", ["CartesianVariableGain", "CartesianFixedGain"])
+def test_the_scripted_controller_solves_the_arm_task_through_the_cartesian_command(control):
+    from sb3_vic.scripted import run_episode
+
+    _, infos = run_episode(f"sb3_vic/KukaCircleHeight-{control}-v0", seed=0)
+    assert "kx" in infos[-1]
+    assert KukaCircleEnv.solved(KukaCircleEnv.episode_metrics(infos, 0.02))
