@@ -24,6 +24,19 @@
 # 10 seeds it is restated with its CI: variable gain wins if the CI lies below 0.5, "no difference shown" if it
 # contains 0.5, fixed gain wins if it lies above. The grouped seeds are pooled with the single ones (the same
 # learner, backend and budget; only the grouping differs, checked by sweeps/paper/hopper_groups_check.yml).
+# Task space (issue 41, point 5), written on 2026-12-19 before any of its trials ran: Cartesian variable gain
+# (KukaCircleHeight-CartesianVariableGain: the tool point's stiffness per axis on 50-1000 N/m, log-mapped, plain
+# form, targets x + a * 5 cm, the orientation held) on seeds 0-4, in one group of 5, before the seeds 5-9 extension;
+# and the Cartesian best fixed gain on seeds 0-4 once sweeps/paper/arm_cartesian_kx.yml has chosen it (its seeds 0
+# and 1 copied from there, seeds 2-4 run here). The panel then holds joint variable gain, joint fixed gain (0.3x,
+# the study's best), Cartesian variable gain, Cartesian best fixed gain and torque on the same seeds and circles,
+# the same learner (SAC on SBX, the packaged entry), budget (300k) and evaluation. The question is the paper's
+# "speedup": the verdict reads first-solved steps as much as final returns (rliable's IQM and probability of
+# improvement with CIs, solved fractions, the robustness table), Cartesian against joint per gain schedule:
+# - "task space learns faster" where the Cartesian arm's median first-solved step is lower and its solved
+#   fraction at least the joint arm's; "better" where P(Cartesian > joint) on final returns has a 95 % CI above
+#   0.5, "worse" below, "no difference shown" if the CI contains 0.5;
+# - at 5 seeds the verdict is written as provisional, with its intervals.
 out: sweeps/results/arm_study_height
 algo: sac
 backend: sbx
@@ -48,6 +61,7 @@ arms:
   - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [4]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *circles, seeds: [4]}
   - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [4]}
+  - {env: sb3_vic/KukaCircleHeight-CartesianVariableGain-v0, env_kwargs: *circles, seeds: [0, 1, 2, 3, 4]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: &soft_fixed_gain {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [0]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [1]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [2]}
