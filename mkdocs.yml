@@ -32,6 +32,7 @@ nav:
   - Getting started: index.md
   - Concepts: concepts.md
   - Robots and tasks: robots.md
+  - Task space: TASK_SPACE.md
   - Training: training.md
   - Evaluating and TensorBoard: evaluating.md
   - Export and actuators: export.md
