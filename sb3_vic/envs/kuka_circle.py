@@ -364,6 +364,7 @@ class KukaCircleEnv(ImpedanceEnv):
             p.resetJointState(robot, joint, value, 0.0, physicsClientId=cid)
         self._nominal_orientation = p.getLinkState(robot, self.tool_link, computeForwardKinematics=True,
                                                    physicsClientId=cid)[5]
+        self._target_of: np.ndarray | None = None  # the x_des whose position and orientation _target holds
         self._zeros = [0.0] * 7
         self._force = 0.0
         self._other_contact = False
@@ -418,8 +419,11 @@ class KukaCircleEnv(ImpedanceEnv):
 
     def _task_error(self, x_des: np.ndarray, x: list[float]) -> np.ndarray:
         """Position error (m) and the rotation vector of ``R_des R^T`` (rad, world frame)."""
-        turn = quaternion_multiply(quaternion_of(x_des[3:]), quaternion_conjugate(quaternion_of(x[3:])))
-        return np.array([x_des[0] - x[0], x_des[1] - x[1], x_des[2] - x[2], *rotation_vector(turn)])
+        if x_des is not self._target_of:  # a new command: its orientation once, not at each physics step
+            self._target_of, self._target = x_des, (x_des[:3].tolist(), quaternion_of(x_des[3:].tolist()))
+        (px, py, pz), orientation = self._target
+        turn = quaternion_multiply(orientation, quaternion_conjugate(quaternion_of(x[3:])))
+        return np.array([px - x[0], py - x[1], pz - x[2], *rotation_vector(turn)])
 
     def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Tool tip position (m, world frame, shape ``(3,)``) and tool axis (unit vector)."""

@@ -23,7 +23,7 @@ limit whatever the Jacobian does.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
@@ -50,11 +50,22 @@ class TaskSpaceLaw:
     nullspace_kp: np.ndarray
     nullspace_kd: np.ndarray
     singular_damping: float
+    #: whether the posture term has a nonzero gain (set from the gains)
+    has_posture: bool = field(init=False)
+    #: ``singular_damping * I`` (operational) or ``singular_damping^2 * I`` (plain) by size, made once each
+    _regularisers: dict[int, np.ndarray] = field(init=False, repr=False, compare=False)
 
-    @property
-    def has_posture(self) -> bool:
-        """Whether the posture term has a nonzero gain."""
-        return bool(np.any(self.nullspace_kp) or np.any(self.nullspace_kd))
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "has_posture", bool(np.any(self.nullspace_kp) or np.any(self.nullspace_kd)))
+        object.__setattr__(self, "_regularisers", {})
+
+    def regulariser(self, n_axes: int) -> np.ndarray:
+        """The term added to ``J M^-1 J^T`` (operational) or ``J J^T`` (plain), shape ``(n_axes, n_axes)``."""
+        matrix = self._regularisers.get(n_axes)
+        if matrix is None:
+            scale = self.singular_damping if self.form == "operational" else self.singular_damping ** 2
+            matrix = self._regularisers[n_axes] = scale * np.eye(n_axes)
+        return matrix
 
 
 class HeldTaskCommand(NamedTuple):
@@ -84,7 +95,7 @@ def task_torque(law: TaskSpaceLaw, command: HeldTaskCommand, error: np.ndarray, 
     jt = jacobian.T
     if law.form == "operational":
         m_inv_jt = np.linalg.solve(inertia, jt)  # M^-1 J^T, (n_joints, n_axes)
-        inverse_task_inertia = jacobian @ m_inv_jt + law.singular_damping * np.eye(len(force))
+        inverse_task_inertia = jacobian @ m_inv_jt + law.regulariser(len(force))
         if posture is None:
             return jt @ np.linalg.solve(inverse_task_inertia, force)
         # Lambda F, and N^T posture = posture - J^T Lambda J M^-1 posture (robosuite's dynamically consistent N)
@@ -93,7 +104,7 @@ def task_torque(law: TaskSpaceLaw, command: HeldTaskCommand, error: np.ndarray, 
     if posture is None:
         return jt @ force
     # the damped least-squares projector: posture - J^T (J J^T + l^2 I)^-1 J posture
-    damped = jacobian @ jt + law.singular_damping ** 2 * np.eye(len(force))
+    damped = jacobian @ jt + law.regulariser(len(force))
     return jt @ (force - np.linalg.solve(damped, jacobian @ posture)) + posture
 
 
@@ -125,7 +136,7 @@ def rotation_vector(quaternion: tuple[float, ...]) -> list[float]:
 
 def quaternion_of(rotation: np.ndarray | list[float]) -> tuple[float, float, float, float]:
     """The unit ``(x, y, z, w)`` quaternion of a rotation vector (rad)."""
-    x, y, z = (float(v) for v in rotation)
+    x, y, z = rotation
     angle = math.sqrt(x * x + y * y + z * z)
     if angle < 1e-12:
         return (0.5 * x, 0.5 * y, 0.5 * z, 1.0)
