@@ -25,7 +25,7 @@ from stable_baselines3.common.env_util import unwrap_wrapper
 
 import sb3_vic  # noqa: F401  (registers the ids)
 from sb3_vic.config import ConfigError, parse_key_values
-from sb3_vic.envs.kuka_circle import HOME, LWR_JOINT_LIMITS, KukaCircleEnv
+from sb3_vic.envs.circle_task import ArmCircleEnv
 from sb3_vic.wrappers import CartesianTargets, CartesianVariableGain, VariableGainPD
 
 DOWN = (1.0, 0.0, 0.0, 0.0)  # quaternion (x, y, z, w): the tool's z axis pointing straight down
@@ -45,12 +45,12 @@ class CircleController:
     def __init__(self, env: gym.Env, hover_height: float | None = None, lookahead: float = 0.15,
                  force_gain: float = 0.02, stiffness_scale: float = 0.6) -> None:
         control = unwrap_wrapper(env, VariableGainPD) or unwrap_wrapper(env, CartesianTargets)
-        if control is None or not isinstance(env.unwrapped, KukaCircleEnv):
-            raise TypeError("CircleController drives a KukaCircle env through VariableGainPD or a Cartesian "
-                            "parametrisation (an id like sb3_vic/KukaCircle-VariableGain-v0 or "
-                            "sb3_vic/KukaCircle-CartesianVariableGain-v0)")
+        if control is None or not isinstance(env.unwrapped, ArmCircleEnv):
+            raise TypeError("CircleController drives a circle-task env (KukaCircle, PandaCircle) through VariableGainPD "
+                            "or a Cartesian parametrisation (an id like sb3_vic/KukaCircle-VariableGain-v0 or "
+                            "sb3_vic/PandaCircle-CartesianVariableGain-v0)")
         self.control: VariableGainPD | CartesianTargets = control
-        self.robot: KukaCircleEnv = env.unwrapped
+        self.robot: ArmCircleEnv = env.unwrapped
         self.hover_height, self.lookahead, self.force_gain = hover_height, lookahead, force_gain
         variable = isinstance(control, (VariableGainPD, CartesianVariableGain))
         self.gain_action = np.full(control.n_axes if variable else 0, 2.0 * stiffness_scale - 1.0)
@@ -82,9 +82,9 @@ class CircleController:
             targets = self.control.target_action(x_des[self.control.axes])
             return np.concatenate([targets, self.gain_action]).astype(np.float32)
         q_des = p.calculateInverseKinematics(
-            robot.robot, robot.tool_link, frame.tolist(), DOWN, lowerLimits=(-LWR_JOINT_LIMITS).tolist(),
-            upperLimits=LWR_JOINT_LIMITS.tolist(), jointRanges=(2 * LWR_JOINT_LIMITS).tolist(),
-            restPoses=HOME.tolist(), maxNumIterations=50, physicsClientId=robot._client)
+            robot.robot, robot.tool_link, frame.tolist(), DOWN, lowerLimits=robot.q_low.tolist(),
+            upperLimits=robot.q_high.tolist(), jointRanges=(robot.q_high - robot.q_low).tolist(),
+            restPoses=list(robot.nominal_posture), maxNumIterations=50, physicsClientId=robot._client)
         return np.concatenate([self.control.target_action(np.array(q_des)), self.gain_action]).astype(np.float32)
 
 
@@ -126,10 +126,11 @@ def main(argv: list[str] | None = None) -> None:
     for episode in range(args.episodes):
         seed = args.seed + episode
         episode_return, infos = run_episode(args.env, seed, env_kwargs, args.hover)
-        m = KukaCircleEnv.episode_metrics(infos, env.unwrapped.dt)
+        robot_class = type(env.unwrapped)
+        m = robot_class.episode_metrics(infos, env.unwrapped.dt)
         print(f"| {seed} | {episode_return:.1f} | {m['circle_error']:.4f} | {m['circle_progress']:.2f} | "
               f"{m['force_error']:.2f} | "
-              f"{m['in_contact']:.2f} | {m['link_contact']:.2f} | {KukaCircleEnv.solved(m)} |")
+              f"{m['in_contact']:.2f} | {m['link_contact']:.2f} | {robot_class.solved(m)} |")
 
 
 if __name__ == "__main__":

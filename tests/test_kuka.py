@@ -236,8 +236,10 @@ def test_the_ids_pose_the_tuned_reward_and_the_sphere_and_it_ranks_scripted_over
     assert env.reward == "tuned" and env.velocity_in_contact and env.force_sharpness_above == 2.0
     assert env.tool == "sphere" and KukaCircleEnv().tool == "flange"
     assert gym.make("sb3_vic/KukaCircleHeight-VariableGain-v0", tool="flange").unwrapped.tool == "flange"
-    # the weights the class documents ("... the weights distance 3, velocity 3, ...": its docstring, a second source)
-    documented = re.search(r"the weights (distance.*?progress \d+)", " ".join(KukaCircleEnv.__doc__.split())).group(1)
+    # the weights the task documents ("... the weights distance 3, velocity 3, ...": its docstring, a second source)
+    from sb3_vic.envs.circle_task import ArmCircleEnv
+
+    documented = re.search(r"the weights (distance.*?progress \d+)", " ".join(ArmCircleEnv.__doc__.split())).group(1)
     for term, weight in re.findall(r"(\w+) (\d+)", documented):
         assert env.weights[term] == float(weight), term
     assert KukaCircleEnv().reward == "linear"

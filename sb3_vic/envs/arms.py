@@ -1,0 +1,185 @@
+"""Serial arms from their URDF, with what the circle task (:mod:`sb3_vic.envs.circle_task`) needs of each.
+
+An :class:`Arm` names its URDF (a path, or a file inside ``pybullet_data``), the link its tool is fixed to, its
+base pose, nominal posture, joint gains and damping, and where on the table its circles lie. Joint, torque and
+velocity limits come from the URDF unless given. :meth:`Arm.model_path` writes the URDF the task loads: mesh
+paths made absolute, the ``fixed_joints`` (a gripper's fingers) made fixed, and the ``"sphere"`` stylus fixed to
+the end effector.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+import re
+import tempfile
+import xml.etree.ElementTree as ElementTree
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pybullet_data
+
+TOOLS = ("flange", "sphere")
+#: the ``tool="sphere"`` stylus: a sphere of this radius (m) at the end of a rod (m, visual only), light (kg);
+#: gravity compensation includes it
+SPHERE_TOOL_RADIUS = 0.015
+SPHERE_TOOL_ROD = 0.12
+SPHERE_TOOL_MASS = 0.05
+MOVABLE = ("revolute", "prismatic", "continuous")
+
+
+@dataclass(frozen=True)
+class Arm:
+    """A serial arm for the circle task.
+
+    Args:
+        name: what the docs and errors call it.
+        urdf: the URDF's path, or its path inside ``pybullet_data`` (``"kuka_iiwa/model.urdf"``).
+        end_effector: the link the tool is fixed to.
+        nominal_posture: joint positions (rad) the resets start around (the tool pointing down over the table),
+            and the posture term's and the ``"nominal"`` target map's centre.
+        joint_gains: the fixed-gain PD's stiffness per joint, Nm/rad (the variable range is 1/10 to 2x of it).
+        damping_ratio: ``kd / sqrt(kp)`` per joint.
+        circles: the circles of the ``circle`` kwarg, ``(centre x, centre y, radius)`` in m, world frame.
+        table_center: the table's centre (x, y), m.
+        base_position: where the URDF's base sits, m (a pedestal lifts it so that 0.8-1.0 m tables are in reach).
+        joint_limits: ``(low, high)`` per joint, rad; None: the URDF's.
+        torque_limits: per joint, Nm; None: the URDF's efforts.
+        velocity_limits: per joint, rad/s; None: the URDF's velocities.
+        fixed_joints: movable joints of the URDF made fixed at their zero position (a gripper's fingers).
+        joint_labels: what figures and exports call the joints (the maker's names); None: the URDF's.
+        flange_offset: m from the end effector's frame to its flat face along its z axis; None: no ``"flange"`` tool.
+        sphere_length: m from the end effector's frame to the stylus sphere's centre along its z axis.
+        max_table_height: per tool, the highest table (m) over which the arm's random starts hold the tool.
+        task_workspace: the box (``(low, high)`` per task axis: m, then rad) that task-space targets stay in.
+        control_defaults, cartesian_gains, reality_gaps, actuator_randomization: the robot attributes of
+            :class:`~sb3_vic.envs.ImpedanceEnv` that the arm's task takes.
+    """
+
+    name: str
+    urdf: str
+    end_effector: str
+    nominal_posture: tuple[float, ...]
+    joint_gains: tuple[float, ...]
+    damping_ratio: tuple[float, ...]
+    circles: tuple[tuple[float, float, float], ...]
+    table_center: tuple[float, float]
+    base_position: tuple[float, float, float] = (0.0, 0.0, 0.5)
+    joint_limits: tuple[tuple[float, ...], tuple[float, ...]] | None = None
+    torque_limits: tuple[float, ...] | None = None
+    velocity_limits: tuple[float, ...] | None = None
+    fixed_joints: tuple[str, ...] = ()
+    joint_labels: tuple[str, ...] | None = None
+    flange_offset: float | None = None
+    sphere_length: float = 0.12
+    max_table_height: dict[str, float] = field(default_factory=lambda: {"flange": 1.0, "sphere": 1.0})
+    task_workspace: tuple[tuple[float, ...], tuple[float, ...]] = ((), ())
+    control_defaults: dict[str, dict[str, Any]] = field(default_factory=dict)
+    cartesian_gains: dict[str, dict[str, Any]] = field(default_factory=dict)
+    reality_gaps: dict[str, dict[str, Any]] = field(default_factory=dict)
+    actuator_randomization: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def urdf_path(self) -> Path:
+        """The URDF file: ``urdf`` itself, or inside ``pybullet_data``."""
+        path = Path(self.urdf)
+        return path if path.is_absolute() or path.is_file() else Path(pybullet_data.getDataPath()) / self.urdf
+
+    @functools.cached_property
+    def joints(self) -> list[dict[str, Any]]:
+        """The actuated joints in the URDF's order (name, lower, upper, effort, velocity), fixed joints left out."""
+        return [joint for joint in _urdf_joints(str(self.urdf_path)) if joint["name"] not in self.fixed_joints]
+
+    @property
+    def urdf_joint_names(self) -> tuple[str, ...]:
+        """The actuated joints' names in the URDF, in command order."""
+        return tuple(joint["name"] for joint in self.joints)
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """What the robot calls its joints: ``joint_labels``, or the URDF's names."""
+        return self.joint_labels or self.urdf_joint_names
+
+    def limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Lower and upper joint limits (rad), torque limits (Nm) and velocity limits (rad/s), each ``(n_joints,)``."""
+        urdf = {key: np.array([joint[key] for joint in self.joints]) for key in ("lower", "upper", "effort", "velocity")}
+        low, high = (np.asarray(bound, dtype=np.float64) for bound in self.joint_limits) if self.joint_limits else (
+            urdf["lower"], urdf["upper"])
+        torque = urdf["effort"] if self.torque_limits is None else np.asarray(self.torque_limits, dtype=np.float64)
+        velocity = urdf["velocity"] if self.velocity_limits is None else np.asarray(self.velocity_limits,
+                                                                                   dtype=np.float64)
+        return low, high, torque, velocity
+
+    def model_path(self, tool: str) -> str:
+        """The URDF the task loads with ``tool``: the original file where nothing needs changing, else one written
+        once to the temp directory, named by its content's hash."""
+        if tool == "flange" and not self.fixed_joints:
+            return str(self.urdf_path)
+        text = self.urdf_path.read_text()
+        model = self.urdf_path.parent
+        for prefix in ('filename="package://', 'filename="meshes/'):  # absolute mesh paths, from the temp directory
+            text = text.replace(prefix, f'filename="{model}/' + ("meshes/" if prefix.endswith("meshes/") else ""))
+        for joint in self.fixed_joints:
+            text = re.sub(rf'(<joint\s+name="{re.escape(joint)}"\s+type=")(\w+)(")', r"\1fixed\3", text)
+        if tool == "sphere":
+            text = text.replace("</robot>", _sphere_tool(self.end_effector, self.sphere_length), 1)
+        path = Path(tempfile.gettempdir()) / f"sb3_vic_{self.name}_{tool}_{hashlib.sha1(text.encode()).hexdigest()[:12]}.urdf"
+        if not path.exists():  # written to a unique name, then renamed: processes starting together never read half
+            with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".urdf", delete=False) as file:
+                file.write(text)
+            os.replace(file.name, path)
+        return str(path)
+
+
+def _sphere_tool(parent: str, length: float) -> str:
+    """URDF text of the stylus fixed to ``parent``: a sphere whose centre sits ``length`` m along its z axis, on a
+    ``SPHERE_TOOL_ROD`` rod."""
+    inertia = 0.4 * SPHERE_TOOL_MASS * SPHERE_TOOL_RADIUS ** 2
+    return f"""
+  <joint name="sphere_tool_joint" type="fixed">
+    <parent link="{parent}"/>
+    <child link="sphere_tool"/>
+    <origin rpy="0 0 0" xyz="0 0 {length}"/>
+  </joint>
+  <link name="sphere_tool">
+    <inertial>
+      <origin rpy="0 0 0" xyz="0 0 0"/>
+      <mass value="{SPHERE_TOOL_MASS}"/>
+      <inertia ixx="{inertia}" ixy="0" ixz="0" iyy="{inertia}" iyz="0" izz="{inertia}"/>
+    </inertial>
+    <visual>
+      <origin rpy="0 0 0" xyz="0 0 {-SPHERE_TOOL_ROD / 2}"/>
+      <geometry><cylinder length="{SPHERE_TOOL_ROD}" radius="0.006"/></geometry>
+      <material name="Grey"/>
+    </visual>
+    <visual>
+      <geometry><sphere radius="{SPHERE_TOOL_RADIUS}"/></geometry>
+      <material name="Grey"/>
+    </visual>
+    <collision>
+      <geometry><sphere radius="{SPHERE_TOOL_RADIUS}"/></geometry>
+    </collision>
+  </link>
+</robot>"""
+
+
+@functools.lru_cache(maxsize=None)
+def _urdf_joints(path: str) -> list[dict[str, Any]]:
+    """The movable joints of the URDF at ``path`` in file order, with their limits; ValueError naming the file."""
+    try:
+        root = ElementTree.parse(path).getroot()
+    except (OSError, ElementTree.ParseError) as error:
+        raise ValueError(f"cannot read the URDF {path}: {error}") from None
+    joints = []
+    for joint in root.iter("joint"):
+        if joint.get("type") in MOVABLE:
+            limit = joint.find("limit")
+            attribute = (lambda key, default: float(limit.get(key, default))) if limit is not None else (
+                lambda key, default: float(default))
+            joints.append({"name": joint.get("name"), "lower": attribute("lower", -np.pi),
+                           "upper": attribute("upper", np.pi), "effort": attribute("effort", np.inf),
+                           "velocity": attribute("velocity", np.inf)})
+    return joints
