@@ -46,9 +46,9 @@ class CircleController:
                  force_gain: float = 0.02, stiffness_scale: float = 0.6) -> None:
         control = unwrap_wrapper(env, VariableGainPD) or unwrap_wrapper(env, CartesianTargets)
         if control is None or not isinstance(env.unwrapped, ArmCircleEnv):
-            raise TypeError("CircleController drives a circle-task env (KukaCircle, PandaCircle) through VariableGainPD "
-                            "or a Cartesian parametrisation (an id like sb3_vic/KukaCircle-VariableGain-v0 or "
-                            "sb3_vic/PandaCircle-CartesianVariableGain-v0)")
+            raise TypeError("CircleController drives a circle-task env (KukaCircle, PandaCircle) through "
+                            "VariableGainPD or a Cartesian parametrisation (an id like "
+                            "sb3_vic/KukaCircle-VariableGain-v0 or sb3_vic/PandaCircle-CartesianVariableGain-v0)")
         self.control: VariableGainPD | CartesianTargets = control
         self.robot: ArmCircleEnv = env.unwrapped
         self.hover_height, self.lookahead, self.force_gain = hover_height, lookahead, force_gain

@@ -105,7 +105,8 @@ class Arm:
 
     def limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Lower and upper joint limits (rad), torque limits (Nm) and velocity limits (rad/s), each ``(n_joints,)``."""
-        urdf = {key: np.array([joint[key] for joint in self.joints]) for key in ("lower", "upper", "effort", "velocity")}
+        urdf = {key: np.array([joint[key] for joint in self.joints])
+                for key in ("lower", "upper", "effort", "velocity")}
         low, high = (np.asarray(bound, dtype=np.float64) for bound in self.joint_limits) if self.joint_limits else (
             urdf["lower"], urdf["upper"])
         torque = urdf["effort"] if self.torque_limits is None else np.asarray(self.torque_limits, dtype=np.float64)
@@ -126,7 +127,9 @@ class Arm:
             text = re.sub(rf'(<joint\s+name="{re.escape(joint)}"\s+type=")(\w+)(")', r"\1fixed\3", text)
         if tool == "sphere":
             text = text.replace("</robot>", _sphere_tool(self.end_effector, self.sphere_length), 1)
-        path = Path(tempfile.gettempdir()) / f"sb3_vic_{self.name}_{tool}_{hashlib.sha1(text.encode()).hexdigest()[:12]}.urdf"
+        digest = hashlib.sha1(text.encode()).hexdigest()[:12]
+        stem = re.sub(r"\W+", "_", self.name)
+        path = Path(tempfile.gettempdir()) / f"sb3_vic_{stem}_{tool}_{digest}.urdf"
         if not path.exists():  # written to a unique name, then renamed: processes starting together never read half
             with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".urdf", delete=False) as file:
                 file.write(text)
@@ -177,9 +180,8 @@ def _urdf_joints(path: str) -> list[dict[str, Any]]:
     for joint in root.iter("joint"):
         if joint.get("type") in MOVABLE:
             limit = joint.find("limit")
-            attribute = (lambda key, default: float(limit.get(key, default))) if limit is not None else (
-                lambda key, default: float(default))
-            joints.append({"name": joint.get("name"), "lower": attribute("lower", -np.pi),
-                           "upper": attribute("upper", np.pi), "effort": attribute("effort", np.inf),
-                           "velocity": attribute("velocity", np.inf)})
+            given = {} if limit is None else limit.attrib
+            joints.append({"name": joint.get("name"), "lower": float(given.get("lower", -np.pi)),
+                           "upper": float(given.get("upper", np.pi)), "effort": float(given.get("effort", np.inf)),
+                           "velocity": float(given.get("velocity", np.inf))})
     return joints

@@ -99,8 +99,8 @@ class ArmCircleEnv(ImpedanceEnv):
     Left at None, the table is 0.9 m high, friction 0.5 and rigid (``info["table_stiffness"]``
     is then ``inf``).
 
-    The tool (``tool``): ``"flange"``, the end effector's flat face (the KUKA's is 10 cm wide), whose tip is the face's centre
-    (tilted onto its rim, the tip lifts off the table; each of up to four contact points carries k times
+    The tool (``tool``): ``"flange"``, the end effector's flat face (the KUKA's is 10 cm wide), whose tip is the
+    face's centre (tilted onto its rim, the tip lifts off the table; each of up to four contact points carries k times
     its depth, so a flat press stiffens a soft table up to 4x, and at 50-100 N/m the wrist sinks onto the
     table); or ``"sphere"``, a 1.5 cm sphere on a 12 cm stylus, whose tip is its lowest point, touching
     the table at one point whatever the tilt, so that the table is as stiff as set.
@@ -274,8 +274,9 @@ class ArmCircleEnv(ImpedanceEnv):
         self.table_height = draw["table_height_range"] or 0.9
         self.table_friction = 0.5 if draw["friction_range"] is None else draw["friction_range"]
         self.table_stiffness = np.inf if draw["stiffness_range"] is None else draw["stiffness_range"]
-        p.resetBasePositionAndOrientation(self._table, (*self.arm.table_center, self.table_height - TABLE_HALF_EXTENTS[2]),
-                                          (0, 0, 0, 1), physicsClientId=cid)
+        table_z = self.table_height - TABLE_HALF_EXTENTS[2]
+        p.resetBasePositionAndOrientation(self._table, (*self.arm.table_center, table_z), (0, 0, 0, 1),
+                                          physicsClientId=cid)
         dynamics: dict[str, float] = {"lateralFriction": self.table_friction}
         if np.isfinite(self.table_stiffness):
             dynamics.update(contactStiffness=self.table_stiffness, contactDamping=2.0 * np.sqrt(self.table_stiffness))
