@@ -22,7 +22,7 @@ import gymnasium as gym
 import numpy as np
 
 from sb3_vic.config import ConfigError
-from sb3_vic.envs import HopperEnv, ImpedanceEnv, KukaCircleEnv
+from sb3_vic.envs import HopperEnv, ImpedanceEnv, KukaCircleEnv, PandaCircleEnv
 from sb3_vic.envs.base import ROBOT_PIECES
 from sb3_vic.wrappers import (
     CartesianFixedGain,
@@ -327,4 +327,9 @@ def register_envs() -> None:
     register_robot("KukaCircleHeight", KukaCircleEnv, {"table_height_range": (0.8, 1.0)}, tracking=False, check=False)
     register_robot("KukaCircleFriction", KukaCircleEnv, {"friction_range": (0.0, 1.0)}, tracking=False, check=False)
     register_robot("KukaCircleStiffness", KukaCircleEnv, {"stiffness_range": (50.0, 500.0)}, tracking=False,
+                   check=False)
+    register_robot("PandaCircle", PandaCircleEnv, check=False)
+    register_robot("PandaCircleHeight", PandaCircleEnv, {"table_height_range": (0.8, 1.0)}, tracking=False, check=False)
+    register_robot("PandaCircleFriction", PandaCircleEnv, {"friction_range": (0.0, 1.0)}, tracking=False, check=False)
+    register_robot("PandaCircleStiffness", PandaCircleEnv, {"stiffness_range": (50.0, 500.0)}, tracking=False,
                    check=False)

@@ -39,11 +39,12 @@ class CircleController:
         hover_height: if set, hover this far (m) above the table instead of pressing.
         lookahead: how far ahead along the circle the target leads, s.
         force_gain: integral gain of the depth loop, m per N s.
-        stiffness_scale: stiffness as a fraction of the range, log scale 0-1 (the variable parametrisations).
+        stiffness_scale: stiffness as a fraction of the range, log scale 0-1 (the variable parametrisations);
+            default the arm's ``scripted_stiffness``.
     """
 
     def __init__(self, env: gym.Env, hover_height: float | None = None, lookahead: float = 0.15,
-                 force_gain: float = 0.02, stiffness_scale: float = 0.6) -> None:
+                 force_gain: float = 0.02, stiffness_scale: float | None = None) -> None:
         control = unwrap_wrapper(env, VariableGainPD) or unwrap_wrapper(env, CartesianTargets)
         if control is None or not isinstance(env.unwrapped, ArmCircleEnv):
             raise TypeError("CircleController drives a circle-task env (KukaCircle, PandaCircle) through "
@@ -53,6 +54,8 @@ class CircleController:
         self.robot: ArmCircleEnv = env.unwrapped
         self.hover_height, self.lookahead, self.force_gain = hover_height, lookahead, force_gain
         variable = isinstance(control, (VariableGainPD, CartesianVariableGain))
+        if stiffness_scale is None:
+            stiffness_scale = self.robot.arm.scripted_stiffness
         self.gain_action = np.full(control.n_axes if variable else 0, 2.0 * stiffness_scale - 1.0)
         self.depth = 0.0
 

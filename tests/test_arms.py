@@ -32,3 +32,55 @@ def test_the_scripted_returns_are_bit_for_bit_those_recorded_before_the_generic_
 
     for seed, recorded in REFERENCE["scripted_returns"].items():
         assert run_episode("sb3_vic/KukaCircleHeight-VariableGain-v0", int(seed))[0] == recorded
+
+
+def test_the_panda_has_frankas_limits_fixed_fingers_and_every_id():
+    import gymnasium as gym
+    import pybullet as p
+
+    import sb3_vic
+    from sb3_vic.envs import PandaCircleEnv
+    from sb3_vic.envs.panda_circle import PANDA_JOINT_LIMITS, PANDA_TORQUE_LIMITS
+
+    env = PandaCircleEnv(tool="sphere")
+    np.testing.assert_array_equal(env.q_low, PANDA_JOINT_LIMITS[0])
+    np.testing.assert_array_equal(env.tau_max, PANDA_TORQUE_LIMITS)
+    types = {p.getJointInfo(env.robot, j, physicsClientId=env._client)[1].decode():
+             p.getJointInfo(env.robot, j, physicsClientId=env._client)[2]
+             for j in range(p.getNumJoints(env.robot, physicsClientId=env._client))}
+    assert types["panda_finger_joint1"] == types["panda_finger_joint2"] == p.JOINT_FIXED
+    assert len(env.joint_ids) == 7 and env.observation_space.shape == (15,)
+    env.close()
+    ids = [i for i in sb3_vic.registered_ids() if "Panda" in i]
+    for task in ("PandaCircle", "PandaCircleHeight", "PandaCircleFriction", "PandaCircleStiffness"):
+        for control in ("Torque", "FixedGain", "VariableGain", "CartesianFixedGain", "CartesianVariableGain"):
+            assert f"sb3_vic/{task}-{control}-v0" in ids
+    with pytest.raises(ValueError, match="the Franka Panda has no flat flange tool"):
+        gym.make("sb3_vic/PandaCircle-FixedGain-v0", tool="flange")
+
+
+def test_the_scripted_reference_solves_the_panda_through_the_cartesian_command():
+    from sb3_vic.envs import PandaCircleEnv
+    from sb3_vic.scripted import run_episode
+
+    _, infos = run_episode("sb3_vic/PandaCircleHeight-CartesianVariableGain-v0", seed=0)
+    assert PandaCircleEnv.solved(PandaCircleEnv.episode_metrics(infos, 0.02))
+
+
+def test_an_arm_with_a_bad_urdf_link_joint_count_or_reach_is_refused_in_one_line(tmp_path):
+    from sb3_vic.envs.kuka_circle import KUKA_LWR
+
+    def refused(message, **changes):
+        from dataclasses import replace
+
+        with pytest.raises(ValueError, match=message) as error:
+            replace(KUKA_LWR, **changes)
+        assert "\n" not in str(error.value)
+
+    refused("cannot read the URDF .*nowhere.urdf", urdf=str(tmp_path / "nowhere.urdf"))
+    (tmp_path / "broken.urdf").write_text("<robot><link name='a'>")
+    refused("cannot read the URDF .*broken.urdf", urdf=str(tmp_path / "broken.urdf"))
+    refused(r"the end effector 'hand' is not a link of .*; its links are \['lbr_iiwa_link_0'", end_effector="hand")
+    refused("joint_gains has 3 entries, but .* has 7 actuated joints", joint_gains=(1.0, 2.0, 3.0))
+    refused(r"fixed_joints \['finger'\] are not movable joints", fixed_joints=("finger",))
+    refused(r"the circle at \(2.5, 0.0\) m, radius 0.1 m, lies .* beyond the arm's .* reach", circles=((2.5, 0.0, 0.1),))

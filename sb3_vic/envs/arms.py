@@ -55,6 +55,7 @@ class Arm:
         sphere_length: m from the end effector's frame to the stylus sphere's centre along its z axis.
         max_table_height: per tool, the highest table (m) over which the arm's random starts hold the tool.
         task_workspace: the box (``(low, high)`` per task axis: m, then rad) that task-space targets stay in.
+        scripted_stiffness: the scripted controller's stiffness, as a fraction of the variable range (log scale 0-1).
         control_defaults, cartesian_gains, reality_gaps, actuator_randomization: the robot attributes of
             :class:`~sb3_vic.envs.ImpedanceEnv` that the arm's task takes.
     """
@@ -77,10 +78,35 @@ class Arm:
     sphere_length: float = 0.12
     max_table_height: dict[str, float] = field(default_factory=lambda: {"flange": 1.0, "sphere": 1.0})
     task_workspace: tuple[tuple[float, ...], tuple[float, ...]] = ((), ())
+    scripted_stiffness: float = 0.6
     control_defaults: dict[str, dict[str, Any]] = field(default_factory=dict)
     cartesian_gains: dict[str, dict[str, Any]] = field(default_factory=dict)
     reality_gaps: dict[str, dict[str, Any]] = field(default_factory=dict)
     actuator_randomization: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        """One-line ValueErrors, at definition, for what would break the task later: the URDF, the end effector,
+        the joint count against the gains and posture, the fixed joints and a table out of reach."""
+        urdf = _read_urdf(str(self.urdf_path))
+        if self.end_effector not in urdf["links"]:
+            raise ValueError(f"the end effector {self.end_effector!r} is not a link of {self.urdf_path}; its links are "
+                             f"{urdf['links']}")
+        movable = [joint["name"] for joint in urdf["joints"]]
+        unknown = [name for name in self.fixed_joints if name not in movable]
+        if unknown:
+            raise ValueError(f"fixed_joints {unknown} are not movable joints of {self.urdf_path}; those are {movable}")
+        n = len(self.joints)
+        for name in ("nominal_posture", "joint_gains", "damping_ratio"):
+            if len(getattr(self, name)) != n:
+                raise ValueError(f"{self.name}: {name} has {len(getattr(self, name))} entries, but {self.urdf_path} "
+                                 f"has {n} actuated joints ({', '.join(self.urdf_joint_names)})")
+        reach = urdf["chain_length"] + self.sphere_length
+        for cx, cy, radius in self.circles:
+            far = float(np.hypot(np.hypot(cx - self.base_position[0], cy - self.base_position[1]) + radius,
+                                 max(self.max_table_height.values()) - self.base_position[2]))
+            if far > reach:
+                raise ValueError(f"{self.name}: the circle at ({cx}, {cy}) m, radius {radius} m, lies {far:.2f} m from "
+                                 f"the base at {self.base_position}, beyond the arm's {reach:.2f} m reach")
 
     @property
     def urdf_path(self) -> Path:
@@ -91,7 +117,7 @@ class Arm:
     @functools.cached_property
     def joints(self) -> list[dict[str, Any]]:
         """The actuated joints in the URDF's order (name, lower, upper, effort, velocity), fixed joints left out."""
-        return [joint for joint in _urdf_joints(str(self.urdf_path)) if joint["name"] not in self.fixed_joints]
+        return [joint for joint in _read_urdf(str(self.urdf_path))["joints"] if joint["name"] not in self.fixed_joints]
 
     @property
     def urdf_joint_names(self) -> tuple[str, ...]:
@@ -170,18 +196,22 @@ def _sphere_tool(parent: str, length: float) -> str:
 
 
 @functools.lru_cache(maxsize=None)
-def _urdf_joints(path: str) -> list[dict[str, Any]]:
-    """The movable joints of the URDF at ``path`` in file order, with their limits; ValueError naming the file."""
+def _read_urdf(path: str) -> dict[str, Any]:
+    """The URDF at ``path``: its links, its movable joints in file order with their limits, and the summed
+    lengths of its joints' offsets (an upper bound of its reach, m); ValueError naming the file."""
     try:
         root = ElementTree.parse(path).getroot()
     except (OSError, ElementTree.ParseError) as error:
         raise ValueError(f"cannot read the URDF {path}: {error}") from None
-    joints = []
+    joints, chain_length = [], 0.0
     for joint in root.iter("joint"):
+        origin = joint.find("origin")
+        if origin is not None:
+            chain_length += float(np.linalg.norm([float(v) for v in origin.get("xyz", "0 0 0").split()]))
         if joint.get("type") in MOVABLE:
             limit = joint.find("limit")
             given = {} if limit is None else limit.attrib
             joints.append({"name": joint.get("name"), "lower": float(given.get("lower", -np.pi)),
                            "upper": float(given.get("upper", np.pi)), "effort": float(given.get("effort", np.inf)),
                            "velocity": float(given.get("velocity", np.inf))})
-    return joints
+    return {"links": [link.get("name") for link in root.iter("link")], "joints": joints, "chain_length": chain_length}

@@ -96,3 +96,52 @@ sb3_vic/KukaCircleFriction-CartesianVariableGain-v0: *kuka
 sb3_vic/KukaCircleStiffness-CartesianFixedGain-v0: *kuka
 
 sb3_vic/KukaCircleStiffness-CartesianVariableGain-v0: *kuka
+
+# The Panda's ids take the KUKA's entries (the same task; no tuning on the Panda yet, docs/robots.md).
+sb3_vic/PandaCircle-Torque-v0: *kuka
+
+sb3_vic/PandaCircle-FixedGain-v0: *kuka
+
+sb3_vic/PandaCircle-FixedGain-Tracking-v0: *kuka
+
+sb3_vic/PandaCircle-VariableGain-v0: *kuka
+
+sb3_vic/PandaCircle-VariableGain-Tracking-v0: *kuka
+
+sb3_vic/PandaCircleHeight-Torque-v0: *kuka
+
+sb3_vic/PandaCircleHeight-FixedGain-v0: *kuka
+
+sb3_vic/PandaCircleHeight-VariableGain-v0: *kuka
+
+sb3_vic/PandaCircleFriction-Torque-v0: *kuka
+
+sb3_vic/PandaCircleFriction-FixedGain-v0: *kuka
+
+sb3_vic/PandaCircleFriction-VariableGain-v0: *kuka
+
+sb3_vic/PandaCircleStiffness-Torque-v0: *kuka
+
+sb3_vic/PandaCircleStiffness-FixedGain-v0: *kuka
+
+sb3_vic/PandaCircleStiffness-VariableGain-v0: *kuka
+
+sb3_vic/PandaCircle-CartesianFixedGain-v0: *kuka
+
+sb3_vic/PandaCircle-CartesianFixedGain-Tracking-v0: *kuka
+
+sb3_vic/PandaCircle-CartesianVariableGain-v0: *kuka
+
+sb3_vic/PandaCircle-CartesianVariableGain-Tracking-v0: *kuka
+
+sb3_vic/PandaCircleHeight-CartesianFixedGain-v0: *kuka
+
+sb3_vic/PandaCircleHeight-CartesianVariableGain-v0: *kuka
+
+sb3_vic/PandaCircleFriction-CartesianFixedGain-v0: *kuka
+
+sb3_vic/PandaCircleFriction-CartesianVariableGain-v0: *kuka
+
+sb3_vic/PandaCircleStiffness-CartesianFixedGain-v0: *kuka
+
+sb3_vic/PandaCircleStiffness-CartesianVariableGain-v0: *kuka
