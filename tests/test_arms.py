@@ -83,4 +83,5 @@ def test_an_arm_with_a_bad_urdf_link_joint_count_or_reach_is_refused_in_one_line
     refused(r"the end effector 'hand' is not a link of .*; its links are \['lbr_iiwa_link_0'", end_effector="hand")
     refused("joint_gains has 3 entries, but .* has 7 actuated joints", joint_gains=(1.0, 2.0, 3.0))
     refused(r"fixed_joints \['finger'\] are not movable joints", fixed_joints=("finger",))
-    refused(r"the circle at \(2.5, 0.0\) m, radius 0.1 m, lies .* beyond the arm's .* reach", circles=((2.5, 0.0, 0.1),))
+    refused(r"the circle at \(2.5, 0.0\) m, radius 0.1 m, lies .* beyond the arm's .* reach",
+            circles=((2.5, 0.0, 0.1),))
