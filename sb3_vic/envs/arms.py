@@ -54,10 +54,12 @@ class Arm:
         flange_offset: m from the end effector's frame to its flat face along its z axis; None: no ``"flange"`` tool.
         sphere_length: m from the end effector's frame to the stylus sphere's centre along its z axis.
         max_table_height: per tool, the highest table (m) over which the arm's random starts hold the tool.
-        task_workspace: the box (``(low, high)`` per task axis: m, then rad) that task-space targets stay in.
+        task_workspace: the box (``(low, high)`` per task axis: m, then rad) that task-space targets stay in;
+            None: the reach around the base, above it, and within 1 rad of the nominal orientation.
         scripted_stiffness: the scripted controller's stiffness, as a fraction of the variable range (log scale 0-1).
         control_defaults, cartesian_gains, reality_gaps, actuator_randomization: the robot attributes of
-            :class:`~sb3_vic.envs.ImpedanceEnv` that the arm's task takes.
+            :class:`~sb3_vic.envs.ImpedanceEnv` that the arm's task takes; left empty, the first two follow
+            from the joint gains (:meth:`controls`, :meth:`cartesian`) and the others are none.
     """
 
     name: str
@@ -77,7 +79,7 @@ class Arm:
     flange_offset: float | None = None
     sphere_length: float = 0.12
     max_table_height: dict[str, float] = field(default_factory=lambda: {"flange": 1.0, "sphere": 1.0})
-    task_workspace: tuple[tuple[float, ...], tuple[float, ...]] = ((), ())
+    task_workspace: tuple[tuple[float, ...], tuple[float, ...]] | None = None
     scripted_stiffness: float = 0.6
     control_defaults: dict[str, dict[str, Any]] = field(default_factory=dict)
     cartesian_gains: dict[str, dict[str, Any]] = field(default_factory=dict)
@@ -107,6 +109,38 @@ class Arm:
             if far > reach:
                 raise ValueError(f"{self.name}: the circle at ({cx}, {cy}) m, radius {radius} m, lies {far:.2f} m from "
                                  f"the base at {self.base_position}, beyond the arm's {reach:.2f} m reach")
+
+    def controls(self) -> dict[str, dict[str, Any]]:
+        """``control_defaults``, or the KUKA's recipe on this arm's gains: targets ``q + a * 0.1`` rad and ``x + a
+        * 5`` cm, the variable range 1/10 to 2x of the joint gains, the tracking weight 1."""
+        gains = tuple(float(k) for k in self.joint_gains)
+        return self.control_defaults or {
+            "Torque": {}, "FixedGain": {"kp": gains, "target_map": "relative", "target_span": 0.1},
+            "VariableGain": {"kp_range": (tuple(k / 10 for k in gains), tuple(2.0 * k for k in gains)),
+                             "target_map": "relative", "target_span": 0.1},
+            "CartesianFixedGain": {"target_map": "relative", "target_span": 0.05},
+            "CartesianVariableGain": {"target_map": "relative", "target_span": 0.05}, "Tracking": {"k": 1.0}}
+
+    def cartesian(self) -> dict[str, dict[str, Any]]:
+        """``cartesian_gains``, or generic ones: plain 300 N/m and 30 Nm/rad (the range 1/10 to 2x), damping ratio 2,
+        a 10 Nm/rad posture term with the joints' damping ratio; operational, robosuite's OSC defaults."""
+        if self.cartesian_gains:
+            return self.cartesian_gains
+        posture_kd = tuple(float(ratio) * np.sqrt(10.0) for ratio in self.damping_ratio)
+        kx = (300.0, 300.0, 300.0, 30.0, 30.0, 30.0)
+        return {"plain": {"kx": kx, "kx_range": (tuple(k / 10 for k in kx), tuple(2 * k for k in kx)), "damping": 2.0,
+                          "nullspace_kp": 10.0, "nullspace_kd": posture_kd, "singular_damping": 0.01},
+                "operational": {"kx": 150.0, "kx_range": (15.0, 300.0), "damping": 2.0, "nullspace_kp": 10.0,
+                                "nullspace_kd": posture_kd, "singular_damping": 1e-3}}
+
+    def workspace(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """``task_workspace``, or the box of the arm's reach around its base, above the base, within 1 rad."""
+        if self.task_workspace is not None:
+            return self.task_workspace
+        reach = _read_urdf(str(self.urdf_path))["chain_length"] + self.sphere_length
+        (x, y, z), rotation = self.base_position, 1.0
+        return ((x - reach, y - reach, z, -rotation, -rotation, -rotation),
+                (x + reach, y + reach, z + reach, rotation, rotation, rotation))
 
     @property
     def urdf_path(self) -> Path:

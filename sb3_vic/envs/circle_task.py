@@ -148,11 +148,11 @@ class ArmCircleEnv(ImpedanceEnv):
             cls.joint_names = arm.joint_names
             cls.damping_ratio = arm.damping_ratio
             cls.nominal_posture = arm.nominal_posture
-            cls.control_defaults = arm.control_defaults
-            cls.cartesian_gains = arm.cartesian_gains
+            cls.control_defaults = arm.controls()
+            cls.cartesian_gains = arm.cartesian()
             cls.reality_gaps = arm.reality_gaps
             cls.actuator_randomization = arm.actuator_randomization
-            cls.task_workspace = arm.task_workspace
+            cls.task_workspace = arm.workspace()
 
     def __init__(
         self,
