@@ -72,7 +72,7 @@ def command_chatter(infos: list[dict[str, Any]]) -> dict[str, float]:
 
     For a task-space command, the same of ``kx`` and ``x_des`` on the commanded axes (m per env step).
     """
-    q_des, kp, _ = command_series(infos)
+    q_des, kp = command_series(infos, measured=False)
     if len(infos) < 2:
         return {"gain_chatter": 0.0, "target_chatter": 0.0}
     mean_kp = kp.mean()

@@ -257,6 +257,25 @@ def robot_observation_width(env: gym.Env) -> int:
     return unwrap_wrapper(env, ImpedanceAction).env.observation_space.shape[0]
 
 
+def files_io(env: gym.Env, base: tuple[str, int, str], output_names: tuple[str, ...]
+             ) -> tuple[dict[str, str], dict[str, str]]:
+    """``policy.json``'s inputs and outputs: ``obs``, the map's base (name, width, what it is), the command's
+    entries, and the action filter's state where the run filtered its actions."""
+    control = unwrap_wrapper(env, ImpedanceAction)
+    name, width, meaning = base
+    robot_obs = ("the robot's raw observation, without the filter's state (the files append action_prev)"
+                 if control.observe_filter else "the env's raw observation")
+    inputs = {"obs": f"float32 (batch, {robot_observation_width(env)}): {robot_obs}",
+              name: f"float64 (batch, {width}): {meaning}"}
+    outputs = {output: f"float64 (batch, {width})" for output in output_names}
+    if control.action_filter < 1.0:
+        actions = control.action_space.shape[0]
+        inputs["action_prev"] = (f"float64 (batch, {actions}): the previous step's action output, NaN at an "
+                                 "episode's first step (whose action passes unfiltered)")
+        outputs["action"] = f"float64 (batch, {actions}): the filtered action in [-1, 1], the next action_prev"
+    return inputs, outputs
+
+
 def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[str, Any]:
     """``policy.json``: what a robot-side loop needs to run the exported files."""
     robot, control = env.unwrapped, unwrap_wrapper(env, ImpedanceAction)
@@ -271,17 +290,8 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
                  "damping_ratio": control.damping.tolist(), "kd": "damping_ratio * sqrt(kp)"}
     else:
         gains = {"kp": 0.0, "kd": 0.0, "tau_ff": "a * tau_max"}
-    robot_obs = ("the robot's raw observation, without the filter's state (the files append action_prev)"
-                 if control.observe_filter else "the env's raw observation")
-    inputs = {"obs": f"float32 (batch, {robot_observation_width(env)}): {robot_obs}",
-              "q": f"float64 (batch, {robot.n_joints}): "
-                   f"{BASE_OF_MAP.get(getattr(control, 'target_map', None), 'ignored (any values)')}"}
-    outputs = {name: f"float64 (batch, {robot.n_joints})" for name in OUTPUTS}
-    if control.action_filter < 1.0:
-        width = control.action_space.shape[0]
-        inputs["action_prev"] = (f"float64 (batch, {width}): the previous step's action output, NaN at an "
-                                 "episode's first step (whose action passes unfiltered)")
-        outputs["action"] = f"float64 (batch, {width}): the filtered action in [-1, 1], the next action_prev"
+    inputs, outputs = files_io(env, ("q", robot.n_joints, BASE_OF_MAP.get(getattr(control, "target_map", None),
+                                                                          "ignored (any values)")), OUTPUTS)
     return {
         "env_id": config["env_id"], "env_kwargs": config.get("env_kwargs", {}), "algo": config["algo"],
         "task": task, "parametrisation": parametrisation, "tracking_reward": tracking,
@@ -312,16 +322,7 @@ def cartesian_description(config: dict[str, Any], env: gym.Env, normalized: bool
     n_task = len(robot.task_axes)
     base = {"relative": "the measured task coordinates", "incremental": "the previous step's x_des output (the "
             "measured task coordinates at the first step)"}.get(control.target_map, "ignored (any values)")
-    robot_obs = ("the robot's raw observation, without the filter's state (the files append action_prev)"
-                 if control.observe_filter else "the env's raw observation")
-    inputs = {"obs": f"float32 (batch, {robot_observation_width(env)}): {robot_obs}",
-              "x": f"float64 (batch, {n_task}): {base}"}
-    outputs = {name: f"float64 (batch, {n_task})" for name in CARTESIAN_OUTPUTS}
-    if control.action_filter < 1.0:
-        width = control.action_space.shape[0]
-        inputs["action_prev"] = (f"float64 (batch, {width}): the previous step's action output, NaN at an "
-                                 "episode's first step (whose action passes unfiltered)")
-        outputs["action"] = f"float64 (batch, {width}): the filtered action in [-1, 1], the next action_prev"
+    inputs, outputs = files_io(env, ("x", n_task, base), CARTESIAN_OUTPUTS)
     law = robot.task_law
     plain = law.form == "plain"
     return {

@@ -19,13 +19,14 @@ def series(infos: list[dict[str, Any]], key: str) -> np.ndarray:
     return np.array([info[key] for info in infos])
 
 
-def command_series(infos: list[dict[str, Any]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The target, stiffness and measured position of every step, each shape ``(steps, n)``: per joint for a
-    joint command (rad, Nm/rad), per commanded task axis (``info["commanded_axes"]``; m or rad, N/m or Nm/rad)
-    for a task-space one."""
-    target, stiffness, _, measured = command_keys(infos[0])
+def command_series(infos: list[dict[str, Any]], measured: bool = True) -> tuple[np.ndarray, ...]:
+    """The target, stiffness and (with ``measured``) measured position of every step, each shape ``(steps, n)``:
+    per joint for a joint command (rad, Nm/rad), per commanded task axis (``info["commanded_axes"]``; m or rad,
+    N/m or Nm/rad) for a task-space one."""
+    target, stiffness, _, position = command_keys(infos[0])
     columns = infos[0].get("commanded_axes", slice(None))
-    return tuple(series(infos, key)[:, columns] for key in (target, stiffness, measured))
+    keys = (target, stiffness, position) if measured else (target, stiffness)
+    return tuple(series(infos, key)[:, columns] for key in keys)
 
 
 def _shade_contact(ax: plt.Axes, t: np.ndarray, contact: np.ndarray) -> None:

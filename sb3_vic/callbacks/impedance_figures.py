@@ -44,7 +44,7 @@ class ImpedanceFigureCallback(BaseCallback):
         for metric, value in episode_metrics(episode).items():  # the robot's metrics, solved and chatter
             if not metric.startswith(("term/", "return")) and np.isfinite(value):
                 self.logger.record(f"eval_metrics/{metric}", value)
-        q_des, kp, _ = plots.command_series(episode.infos)
+        q_des, kp = plots.command_series(episode.infos, measured=False)
         target, stiffness, _, _ = command_keys(episode.infos[0])
         for j in range(kp.shape[1]):
             if np.any(kp[:, j] > 0):

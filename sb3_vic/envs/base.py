@@ -359,35 +359,15 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
             got = sorted(action) if isinstance(action, dict) else type(action).__name__
             task = (f" or, for the task-space law, {list(TASK_COMMAND_KEYS)}" if self.task_law is not None else "")
             raise ValueError(f"the command must be a dict with keys {list(COMMAND_KEYS)}{task}, got {got}")
-        try:
-            stacked = np.array([action[key] for key in COMMAND_KEYS], dtype=np.float64)
-        except (TypeError, ValueError):
-            stacked = None
-        if stacked is None or stacked.shape != (len(COMMAND_KEYS), self.n_joints):
-            shapes = {key: _shape_of(action[key]) for key in COMMAND_KEYS}
-            raise ValueError(f"each command entry must be {self.n_joints} numbers (shape ({self.n_joints},)), "
-                             f"got shapes {shapes} in {action!r}")
-        if not np.isfinite(stacked).all():
-            bad = [key for key, row in zip(COMMAND_KEYS, stacked) if not np.isfinite(row).all()]
-            raise ValueError(f"command entries must be finite, got {({key: action[key] for key in bad})}")
+        stacked = _stacked_command(action, COMMAND_KEYS, self.n_joints, "command", f"shape ({self.n_joints},)")
         if np.any(stacked[1:3] < 0):
             raise ValueError(f"gains must be >= 0, got kp={stacked[1]}, kd={stacked[2]}")
         self._command = dict(zip(COMMAND_KEYS, stacked))  # rows of a fresh array: safe to hand out in info
         self._held = list(zip(*stacked.tolist(), self._tau_max_list))
 
     def _hold_task_command(self, action: dict[str, np.ndarray]) -> None:
-        n = len(self.task_axes)
-        try:
-            stacked = np.array([action[key] for key in TASK_COMMAND_KEYS], dtype=np.float64)
-        except (TypeError, ValueError):
-            stacked = None
-        if stacked is None or stacked.shape != (len(TASK_COMMAND_KEYS), n):
-            shapes = {key: _shape_of(action[key]) for key in TASK_COMMAND_KEYS}
-            raise ValueError(f"each task-space command entry must be {n} numbers (one per axis of {self.task_axes}), "
-                             f"got shapes {shapes} in {action!r}")
-        if not np.isfinite(stacked).all():
-            bad = [key for key, row in zip(TASK_COMMAND_KEYS, stacked) if not np.isfinite(row).all()]
-            raise ValueError(f"task-space command entries must be finite, got {({key: action[key] for key in bad})}")
+        stacked = _stacked_command(action, TASK_COMMAND_KEYS, len(self.task_axes), "task-space command",
+                                   f"one per axis of {self.task_axes}")
         if np.any(stacked[1:] < 0):
             raise ValueError(f"task-space gains must be >= 0, got kx={stacked[1]}, dx={stacked[2]}")
         self._command = dict(zip(TASK_COMMAND_KEYS, stacked))
@@ -544,6 +524,22 @@ def impedance_law(
             limit = tau_max
         tau.append(limit if t > limit else -limit if t < -limit else t)
     return tau
+
+
+def _stacked_command(action: dict[str, Any], keys: tuple[str, ...], n: int, name: str, shape: str) -> np.ndarray:
+    """``action``'s entries as the rows of one float array, shape ``(len(keys), n)``; ValueError unless each is ``n``
+    finite numbers."""
+    try:
+        stacked = np.array([action[key] for key in keys], dtype=np.float64)
+    except (TypeError, ValueError):
+        stacked = None
+    if stacked is None or stacked.shape != (len(keys), n):
+        shapes = {key: _shape_of(action[key]) for key in keys}
+        raise ValueError(f"each {name} entry must be {n} numbers ({shape}), got shapes {shapes} in {action!r}")
+    if not np.isfinite(stacked).all():
+        bad = [key for key, row in zip(keys, stacked) if not np.isfinite(row).all()]
+        raise ValueError(f"{name} entries must be finite, got {({key: action[key] for key in bad})}")
+    return stacked
 
 
 def _shape_of(value: Any) -> tuple[int, ...] | str:
