@@ -13,6 +13,9 @@
 #   (sweeps/pilots/hopper_sbx.yml found SBX's Kp 5 median at 0.88x SB3's over 3 seeds).
 # - Extensions of the hopper study that use groups (issue 43, point 5) pool their seeds with the study's only
 #   if this check passes; otherwise they are reported apart.
+# Result (2026-12-19): final 222.8 [216.6, 229.0], 10 of 10 solved, first solved at a median 25k steps, against the
+# study's 230 [220, 239], 10 of 10, 20k; P(grouped > single) = 0.36 [0.13, 0.64]. The interval contains 0.5: the check
+# passes, and the extensions pool their grouped seeds with the study's (docs/BENCHMARKS.md, "Seeds in groups").
 out: sweeps/results/hopper_groups_check
 algo: td3
 backend: sbx
