@@ -1,4 +1,4 @@
-out: sweeps/results/arm_study_height
+out: /work/main/sweeps/results/arm_study_height
 algo: sac
 backend: sbx
 n_timesteps: 300000
@@ -10,6 +10,7 @@ seeds:
 - 4
 eval_freq: 10000
 eval_episodes: 5
+seeds_per_process: 5
 arms:
 - env: sb3_vic/KukaCircleHeight-VariableGain-v0
   env_kwargs: &id001
@@ -79,8 +80,16 @@ arms:
   env_kwargs: *id001
   seeds:
   - 4
+- env: sb3_vic/KukaCircleHeight-CartesianVariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 0
+  - 1
+  - 2
+  - 3
+  - 4
 - env: sb3_vic/KukaCircleHeight-FixedGain-v0
-  env_kwargs:
+  env_kwargs: &id003
     circle: *id002
     kp:
     - - 90.0
@@ -93,54 +102,58 @@ arms:
   seeds:
   - 0
 - env: sb3_vic/KukaCircleHeight-FixedGain-v0
-  env_kwargs:
-    circle: *id002
-    kp:
-    - - 90.0
-      - 90.0
-      - 45.0
-      - 45.0
-      - 15.0
-      - 9.0
-      - 3.0
+  env_kwargs: *id003
   seeds:
   - 1
 - env: sb3_vic/KukaCircleHeight-FixedGain-v0
-  env_kwargs:
-    circle: *id002
-    kp:
-    - - 90.0
-      - 90.0
-      - 45.0
-      - 45.0
-      - 15.0
-      - 9.0
-      - 3.0
+  env_kwargs: *id003
   seeds:
   - 2
 - env: sb3_vic/KukaCircleHeight-FixedGain-v0
-  env_kwargs:
-    circle: *id002
-    kp:
-    - - 90.0
-      - 90.0
-      - 45.0
-      - 45.0
-      - 15.0
-      - 9.0
-      - 3.0
+  env_kwargs: *id003
   seeds:
   - 3
 - env: sb3_vic/KukaCircleHeight-FixedGain-v0
-  env_kwargs:
-    circle: *id002
-    kp:
-    - - 90.0
-      - 90.0
-      - 45.0
-      - 45.0
-      - 15.0
-      - 9.0
-      - 3.0
+  env_kwargs: *id003
   seeds:
   - 4
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 5
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id003
+  seeds:
+  - 5
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 6
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id003
+  seeds:
+  - 6
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 7
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id003
+  seeds:
+  - 7
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 8
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id003
+  seeds:
+  - 8
+- env: sb3_vic/KukaCircleHeight-VariableGain-v0
+  env_kwargs: *id001
+  seeds:
+  - 9
+- env: sb3_vic/KukaCircleHeight-FixedGain-v0
+  env_kwargs: *id003
+  seeds:
+  - 9
