@@ -57,9 +57,12 @@ class Arm:
         task_workspace: the box (``(low, high)`` per task axis: m, then rad) that task-space targets stay in;
             None: the reach around the base, above it, and within 1 rad of the nominal orientation.
         scripted_stiffness: the scripted controller's stiffness, as a fraction of the variable range (log scale 0-1).
-        control_defaults, cartesian_gains, reality_gaps, actuator_randomization: the robot attributes of
-            :class:`~sb3_vic.envs.ImpedanceEnv` that the arm's task takes; left empty, the first two follow
-            from the joint gains (:meth:`controls`, :meth:`cartesian`) and the others are none.
+        control_defaults: the robot attribute of :class:`~sb3_vic.envs.ImpedanceEnv`; empty: from the joint
+            gains (:meth:`controls`).
+        cartesian_gains: the robot attribute of :class:`~sb3_vic.envs.ImpedanceEnv`; empty: from the joint
+            gains (:meth:`cartesian`).
+        reality_gaps: the robot attribute of :class:`~sb3_vic.envs.ImpedanceEnv`; empty: none.
+        actuator_randomization: the robot attribute of :class:`~sb3_vic.envs.ImpedanceEnv`; empty: none.
     """
 
     name: str

@@ -150,11 +150,13 @@ class CartesianTargets(ImpedanceAction):
 class CartesianFixedGain(CartesianTargets):
     """Fixed-gain Cartesian impedance: the action is the task-space targets; ``kx`` is constant.
 
+    ``axes``, ``form``, ``target_map``, ``target_span``, ``held_kx`` and ``damping`` are as in
+    :class:`CartesianTargets`; ``action_filter`` and ``observe_filter`` as in the joint parametrisations
+    (:mod:`sb3_vic.wrappers.control`).
+
     Args:
         kx: stiffness of the commanded axes (N/m, Nm/rad; 1/s^2 in the operational form), > 0, scalar or per
             commanded axis; default the robot's.
-        axes, form, target_map, target_span, held_kx, damping: see :class:`CartesianTargets`.
-        action_filter, observe_filter: as the joint parametrisations' (:mod:`sb3_vic.wrappers.control`).
 
     Example:
         >>> from sb3_vic.envs import HopperEnv
@@ -184,12 +186,14 @@ class CartesianVariableGain(CartesianTargets):
     on a log scale (``kx = low * (high / low) ** u``, ``u = (a + 1) / 2``) or linearly; ``dx = damping *
     sqrt(kx)``.
 
+    ``axes``, ``form``, ``target_map``, ``target_span``, ``held_kx`` and ``damping`` are as in
+    :class:`CartesianTargets`; ``action_filter`` and ``observe_filter`` as in the joint parametrisations
+    (:mod:`sb3_vic.wrappers.control`).
+
     Args:
         kx_range: ``(low, high)``, scalars or per commanded axis, ``0 < low < high`` (N/m, Nm/rad; 1/s^2 in the
             operational form); default the robot's.
         scale: ``"log"`` (default) or ``"linear"``.
-        axes, form, target_map, target_span, held_kx, damping: see :class:`CartesianTargets`.
-        action_filter, observe_filter: as the joint parametrisations'.
 
     Example:
         >>> from sb3_vic.envs import HopperEnv
