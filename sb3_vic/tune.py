@@ -9,7 +9,11 @@ A tune config is YAML::
     eval_freq: 5000                    # the scheduler's rungs: one report per evaluation
     eval_episodes: 3
     grace_period: 10000                # optional: env steps before early stopping may cut a trial
-    seed: 0                            # of the search and of every trial's training
+    seed: 0                            # of the search (and of every trial's training, without seeds)
+    seeds: [0, 1]                      # optional: each trial trains these seeds in one process and
+                                       # scores their mean (SBX's td3, ddpg, sac: backend: sbx)
+    backend: sbx                       # optional: sb3 (default) or sbx
+    startup_trials: 10                 # optional: TPE's random start-up trials (Optuna's default 10)
     arms:
       - env: sb3_vic/Hopper-Torque-v0
       - env: sb3_vic/Hopper-VariableGain-v0
@@ -21,13 +25,16 @@ A tune config is YAML::
       learning_starts: {choice: [1000, 5000]}
       train_freq: {choice: [1, 4]}
 
-Each arm is searched by Ray Tune with Optuna's TPE sampler (``OptunaSearch``) and cut early by
-ASHA (``ASHAScheduler`` on the env steps, reduction factor 3), maximising the mean evaluation
-return. Its first trial runs the id's packaged values (where they lie inside the search), so
-``tuning.md`` compares the tuned entry with the packaged one at the same seed and budget.
+Each arm is searched by Ray Tune with Optuna's TPE sampler (``OptunaSearch``; its first
+``startup_trials`` trials are random) and cut early by ASHA (``ASHAScheduler`` on the env steps,
+reduction factor 3), maximising the mean evaluation return; with ``seeds``, the mean over the seeds,
+which train in lockstep (:mod:`sb3_vic.groups`) so that ASHA compares every trial on all of them.
+Its first trial runs the id's packaged values (where they lie inside the search), so
+``tuning.md`` compares the tuned entry with the packaged one at the same seeds and budget.
 Every arm gets the same ``trials`` and ``n_timesteps``: the equal effort a fair comparison of
 parametrisations needs. Each trial is an ordinary :func:`sb3_vic.training.train`
-run folder under ``<out>/<arm>/<trial>/``; Ray Tune's own records are in ``<out>/<arm>/tune/``.
+run folder under ``<out>/<arm>/<trial>/`` (with ``seeds``, one per seed in ``<trial>/seed=<s>/``);
+Ray Tune's own records are in ``<out>/<arm>/tune/``.
 
 Written to ``<out>/``, atomically, after each arm:
 
@@ -52,8 +59,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
+from sb3_vic.algos import BACKENDS
 from sb3_vic.config import ConfigError, is_int, load_yaml, parse_value
 from sb3_vic.runs import atomic_write_text
 from sb3_vic.sweep import start_ray
@@ -65,8 +74,10 @@ SEARCHABLE = ("learning_rate", "noise_std", "net_arch", "learning_starts", "trai
               "batch_size", "gamma", "tau")
 DISTRIBUTIONS = ("loguniform", "uniform", "choice")
 REDUCTION_FACTOR = 3
+STARTUP_TRIALS = 10  # Optuna TPE's n_startup_trials default
 #: the keys of a search that make an arm's tuning the same on resume
-SEARCH_KEYS = ("algo", "n_timesteps", "trials", "eval_freq", "eval_episodes", "grace_period", "seed", "search")
+SEARCH_KEYS = ("algo", "backend", "n_timesteps", "trials", "startup_trials", "eval_freq", "eval_episodes",
+               "grace_period", "seed", "seeds", "search")
 
 
 def load_tune_config(path: Path) -> dict[str, Any]:
@@ -81,12 +92,29 @@ def load_tune_config(path: Path) -> dict[str, Any]:
     config.setdefault("eval_freq", 5000)
     config.setdefault("eval_episodes", 3)
     config.setdefault("seed", 0)
-    for key, minimum in (("n_timesteps", 1), ("trials", 1), ("eval_freq", 1), ("eval_episodes", 1)):
+    config.setdefault("seeds", [config["seed"]])
+    config.setdefault("backend", "sb3")
+    config.setdefault("startup_trials", STARTUP_TRIALS)
+    for key, minimum in (("n_timesteps", 1), ("trials", 1), ("eval_freq", 1), ("eval_episodes", 1),
+                         ("startup_trials", 0)):
         if not is_int(config[key]) or config[key] < minimum:
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {config[key]!r}")
     if config["n_timesteps"] < config["eval_freq"]:
         raise ConfigError(f"{path}: n_timesteps {config['n_timesteps']} is below one evaluation (eval_freq "
                           f"{config['eval_freq']}): no trial would report a score")
+    seeds = config["seeds"]
+    if not isinstance(seeds, list) or not seeds or not all(is_int(s) and s >= 0 for s in seeds) or len(
+            set(seeds)) < len(seeds):
+        raise ConfigError(f"{path}: seeds must be a non-empty list of distinct non-negative integers, got {seeds!r}")
+    if config["backend"] not in BACKENDS:
+        raise ConfigError(f"{path}: backend must be one of {', '.join(BACKENDS)}, got {config['backend']!r}")
+    if len(seeds) > 1:
+        from sb3_vic.groups import GROUPABLE, groupable_learners
+
+        if (config["algo"], config["backend"]) not in GROUPABLE:
+            raise ConfigError(f"{path}: seeds {seeds} train in one process, which SBX's learners only do "
+                              f"({groupable_learners()}), not {config['algo']} on {config['backend']}: set "
+                              "backend: sbx, or give one seed")
     config.setdefault("grace_period", min(2 * config["eval_freq"], config["n_timesteps"]))
     if not is_int(config["grace_period"]) or not config["eval_freq"] <= config["grace_period"] <= config[
             "n_timesteps"]:
@@ -187,7 +215,8 @@ def overrides_of(params: dict[str, Any]) -> dict[str, Any]:
 
 
 def trainable(params: dict[str, Any], *, arm: dict[str, Any], tuning: dict[str, Any], folder: str) -> None:
-    """One trial: a :func:`~sb3_vic.training.train` run that reports each evaluation to Ray Tune."""
+    """One trial: a :func:`~sb3_vic.training.train` run (one per seed of ``seeds``, trained in lockstep, in
+    ``<trial>/seed=<s>/``) that reports each evaluation's score to Ray Tune, the mean over the seeds."""
     import torch
     from ray import tune
 
@@ -195,15 +224,28 @@ def trainable(params: dict[str, Any], *, arm: dict[str, Any], tuning: dict[str, 
 
     torch.set_num_threads(1)
     overrides = {**overrides_of(params), "n_timesteps": tuning["n_timesteps"]}
-    config = run_config(tuning["algo"], arm["env"], tuning["seed"], None, overrides, arm.get("env_kwargs"))
-    run_dir = Path(folder) / tune.get_context().get_trial_id()
-    run_dir.mkdir(parents=True)
+    seeds = tuning["seeds"]
+    configs = [run_config(tuning["algo"], arm["env"], seed, None, overrides, arm.get("env_kwargs"),
+                          tuning["backend"]) for seed in seeds]
+    trial_dir = Path(folder) / tune.get_context().get_trial_id()
+    run_dirs = [trial_dir] if len(seeds) == 1 else [trial_dir / f"seed={seed}" for seed in seeds]
+    for run_dir in run_dirs:
+        run_dir.mkdir(parents=True)
+    scores: dict[int, list[float]] = {}
 
-    def report(steps: int, score: float) -> None:
-        tune.report({"env_steps": steps, "score": score})
+    def report(steps: int, score: float) -> None:  # in lockstep, every seed evaluates at the same steps
+        scores.setdefault(steps, []).append(score)
+        if len(scores[steps]) == len(seeds):
+            tune.report({"env_steps": steps, "score": float(np.mean(scores.pop(steps)))})
 
-    train(config, run_dir, TrainOptions(tuning["eval_freq"], tuning["eval_episodes"], checkpoint_freq=-1,
-                                        progress_bar=False, device="cpu", on_evaluation=report))
+    options = TrainOptions(tuning["eval_freq"], tuning["eval_episodes"], checkpoint_freq=-1, progress_bar=False,
+                           device="cpu", on_evaluation=report)
+    if len(seeds) == 1:
+        train(configs[0], run_dirs[0], options)
+    else:
+        from sb3_vic.groups import train_group
+
+        train_group(list(zip(configs, run_dirs)), options)
 
 
 def arm_name(arm: dict[str, Any]) -> str:
@@ -214,13 +256,15 @@ def arm_name(arm: dict[str, Any]) -> str:
 
 def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[dict[str, Any]]:
     """Search one arm; its trials (``params``, ``env_steps`` reached, last ``score``), best first."""
+    from optuna.samplers import TPESampler
     from ray import tune
     from ray.tune.schedulers import ASHAScheduler
     from ray.tune.search.optuna import OptunaSearch
 
     folder = Path(tuning["out"]).resolve() / arm_name(arm)
     start = packaged_point(zoo_entry(tuning["algo"], arm["env"])[0], tuning["search"])
-    searcher = OptunaSearch(metric="score", mode="max", seed=tuning["seed"],
+    sampler = TPESampler(seed=tuning["seed"], n_startup_trials=tuning["startup_trials"])
+    searcher = OptunaSearch(metric="score", mode="max", sampler=sampler,
                             points_to_evaluate=[start] if start is not None else None)
     scheduler = ASHAScheduler(time_attr="env_steps", metric="score", mode="max", max_t=tuning["n_timesteps"],
                               grace_period=tuning["grace_period"], reduction_factor=REDUCTION_FACTOR)
@@ -252,8 +296,11 @@ def tuned_entry(arm: dict[str, Any], tuning: dict[str, Any], best: dict[str, Any
 
 def markdown(results: dict[str, list[dict[str, Any]]], tuning: dict[str, Any]) -> str:
     names = list(tuning["search"])
-    lines = [f"# Tuning: {tuning['algo']}, {tuning['trials']} trials per arm, {tuning['n_timesteps']} env steps "
-             f"each at most (ASHA, grace period {tuning['grace_period']}, reduction factor {REDUCTION_FACTOR})", ""]
+    seeds = tuning["seeds"]
+    lines = [f"# Tuning: {tuning['algo']} ({tuning['backend']}), {tuning['trials']} trials per arm (the first "
+             f"{tuning['startup_trials']} random), {tuning['n_timesteps']} env steps each at most (ASHA, grace period "
+             f"{tuning['grace_period']}, reduction factor {REDUCTION_FACTOR}), scored on seed"
+             + (f" {seeds[0]}" if len(seeds) == 1 else f"s {', '.join(map(str, seeds))} (their mean)"), ""]
     for arm, trials in results.items():
         lines += [f"## {arm}", "", "| trial | " + " | ".join(names) + " | env steps | last score |",
                   "|---|" + "---|" * (len(names) + 2)]
@@ -280,7 +327,10 @@ def run_tuning(tuning: dict[str, Any], address: str | None = None, workers: int 
     tuned = yaml.safe_load(tuned_path.read_text()) if tuned_path.exists() else {}
     recorded = yaml.safe_load(record_path.read_text()) if record_path.exists() else {}
     search = {key: tuning[key] for key in SEARCH_KEYS}
-    if tuned and recorded.get("search") != search:
+    before = recorded.get("search") or {}
+    # a tuning recorded before seeds, backend and startup_trials existed ran their defaults
+    before = {"backend": "sb3", "startup_trials": STARTUP_TRIALS, "seeds": [before.get("seed", 0)], **before}
+    if tuned and before != search:
         raise ConfigError(f"{out} holds a tuning with another search ({recorded.get('search')!r}); give this one "
                           "another out folder, or restore the search it ran with")
     pending = [arm for arm in tuning["arms"] if arm["env"] not in tuned]

@@ -1,5 +1,9 @@
 """sb3_vic.tune: per-arm Ray Tune + Optuna + ASHA searches with an equal budget, written as zoo entries."""
 
+import shutil
+from pathlib import Path
+
+import numpy as np
 import pytest
 import yaml
 
@@ -7,6 +11,7 @@ from sb3_vic.config import ConfigError, parse_value
 from sb3_vic.training import run_config, zoo_entry
 from sb3_vic.tune import load_tune_config, main, run_tuning
 
+REPO = Path(__file__).resolve().parents[1]
 CONFIG = """out: {out}
 algo: td3
 n_timesteps: 400
@@ -38,6 +43,10 @@ def write(tmp_path, text):
     (("{choice: [100, 5000]}", "{normal: [100, 200]}"), "must be one of {loguniform"),
     (("  - env: sb3_vic/Hopper-FixedGain-v0", "  - env: sb3_vic/Hopper-FixedGain-v0\n  - env: Hopper-FixedGain-v0"),
      "two arms on sb3_vic/Hopper-FixedGain-v0"),
+    (("trials: 2", "trials: 2\nseeds: [0, 1]"), r"seeds \[0, 1\] train in one process, which SBX's learners only do"),
+    (("trials: 2", "trials: 2\nseeds: [0, 0]"), "seeds must be a non-empty list of distinct non-negative integers"),
+    (("trials: 2", "trials: 2\nstartup_trials: -1"), "startup_trials must be an integer >= 0, got -1"),
+    (("trials: 2", "trials: 2\nbackend: jax"), "backend must be one of sb3, sbx, got 'jax'"),
 ])
 def test_a_bad_search_is_refused_in_one_line_before_ray_starts(tmp_path, capsys, change, match):
     path = write(tmp_path, CONFIG.format(out=tmp_path / "out").replace(*change))
@@ -118,3 +127,31 @@ def test_a_failed_trial_is_recorded_the_best_comes_from_the_others_and_an_arm_th
         main([str(write(tmp_path, only_failing)), "--workers", "2"])
     assert str(stop.value).startswith("sb3_vic.tune: error: every trial of Hopper-FixedGain-v0 failed: see ")
     assert "\n" not in str(stop.value)
+
+
+def test_a_trial_scored_on_two_seeds_trains_both_in_lockstep_and_reports_their_mean(tmp_path):
+    out = tmp_path / "out"
+    text = CONFIG.format(out=out).replace("trials: 2", "trials: 2\nseeds: [0, 1]\nbackend: sbx\nstartup_trials: 1")
+    tuning = load_tune_config(write(tmp_path, text))
+    run_tuning(tuning)
+    trials = yaml.safe_load((out / "tuning.yml").read_text())["results"]["Hopper-FixedGain-v0"]
+    finished = [t for t in trials if t["env_steps"] == 400]
+    assert finished  # ASHA keeps the best trial to the end
+    for t in finished:
+        finals = [np.load(out / "Hopper-FixedGain-v0" / t["trial"] / f"seed={s}" / "evaluations.npz")["results"][-1]
+                  for s in (0, 1)]
+        assert t["score"] == pytest.approx(np.mean([f.mean() for f in finals]))  # the mean over both seeds
+    header = (out / "tuning.md").read_text().splitlines()[0]
+    assert "td3 (sbx), 2 trials per arm (the first 1 random)" in header
+    assert "scored on seeds 0, 1 (their mean)" in header
+
+
+def test_a_tuning_recorded_before_seeds_and_startup_trials_existed_still_resumes(tmp_path):
+    """sweeps/tuning/hopper ran before the search recorded its seeds, backend and start-up trials: their defaults
+    are what it ran, so the same config resumes it (nothing runs) rather than refusing it as changed."""
+    out = tmp_path / "hopper"
+    shutil.copytree(REPO / "sweeps" / "tuning" / "hopper", out,
+                    ignore=shutil.ignore_patterns("Hopper-*"))  # the records, without the trials' run folders
+    path = write(tmp_path, (REPO / "sweeps" / "paper" / "tune_hopper.yml").read_text().replace(
+        "out: sweeps/tuning/hopper", f"out: {out}"))
+    assert run_tuning(load_tune_config(path)) == out / "tuned.yml"
