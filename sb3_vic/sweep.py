@@ -139,6 +139,13 @@ def load_sweep(path: Path) -> dict[str, Any]:
                                   f"learners only ({groupable_learners()}), not {algo} on "
                                   f"{sweep.get('backend', 'sb3')}: set "
                                   "backend: sbx, or drop seeds_per_process")
+    hyperparams_of: dict[str, dict[str, Any]] = {}
+    for trial in expand(sweep):
+        first = hyperparams_of.setdefault(trial.arm, trial.hyperparams)
+        if first != trial.hyperparams:
+            raise ConfigError(f"{path}: arm {trial.arm!r} is listed with hyperparams {first!r} and "
+                              f"{trial.hyperparams!r}, and the report would pool them under that one label: tell "
+                              "them apart by an env kwarg (e.g. action_filter) or algo, or run them in two sweeps")
     return sweep
 
 

@@ -201,6 +201,21 @@ def test_load_sweep_names_a_malformed_entry(tmp_path, extra, match):
         load_sweep(path)
 
 
+def test_a_sweep_that_would_pool_two_setups_under_one_label_is_refused(tmp_path):
+    """Per-arm hyperparams are not in an arm's label: two arms of one label that differ in them would be
+    reported as one arm (issue 45: learners and filters must not mix inside a cell)."""
+    path = tmp_path / "s.yml"
+    path.write_text("out: x\nn_timesteps: 100\nseeds: [0]\narms:\n"
+                    "  - {env: sb3_vic/Hopper-VariableGain-v0}\n"
+                    "  - {env: sb3_vic/Hopper-VariableGain-v0, seeds: [1], hyperparams: {noise_std: 0.3}}\n")
+    with pytest.raises(ValueError, match=r"arm 'td3 Hopper-VariableGain-v0' is listed with hyperparams \{\} and "
+                                         r"\{'noise_std': 0.3\}, and the report would pool them"):
+        load_sweep(path)
+    path.write_text(path.read_text().replace("seeds: [1], hyperparams", "env_kwargs: {action_filter: 1.0}, "
+                                             "seeds: [1], hyperparams"))
+    assert len(load_sweep(path)["arms"]) == 2  # told apart by the filter: two labels, two arms
+
+
 def fixture_sweep(tmp_path, finals_by_arm):
     """A sweep folder written by hand: each trial's evaluations end at its final score."""
     root = tmp_path / "fixture"
