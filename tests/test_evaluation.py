@@ -29,9 +29,25 @@ def test_two_hops_and_a_bounce():
 
 def test_standing_has_no_hops():
     m = hop_metrics(steps("g" * 50, [0.3] * 50, force=BODY_WEIGHT), 0.016)
-    landing = m.pop("landing_ratio")
+    undefined = [m.pop(k) for k in ("landing_ratio", "knee_kp_before_touchdown", "knee_kp_at_push_off")]
     assert m == {"hops": 0.0, "jump_height_mean": 0.0, "jump_height_max": 0.0, "peak_force_bw": pytest.approx(1.0)}
-    assert np.isnan(landing)  # no landing to compare
+    assert np.isnan(undefined).all()  # no landing to compare, no hop to read the knee around
+
+
+def test_the_knee_stiffness_is_read_before_each_touchdown_and_at_each_push_off():
+    """dt 0.025 s: the 50 ms window is 2 steps. Knee kp (the second joint) per step, hip held at 9."""
+    from sb3_vic.envs.hopper import knee_stiffness
+
+    dt = 0.025
+    pattern = "ggg" + "a" * 5 + "gggg" + "a" * 4 + "gg" + "aa"  # two hops (0.125 s, 0.1 s), then a bounce
+    knee = [1, 7, 8] + [4, 4, 4, 2, 3] + [1, 1, 6, 9] + [5, 5, 1, 2] + [1, 20] + [0, 0]
+    infos = [{**info, "kp": np.array([9.0, k])} for info, k in zip(steps(pattern, [0.4] * len(pattern)), knee)]
+    m = knee_stiffness(infos, dt)
+    assert m["knee_kp_before_touchdown"] == pytest.approx(np.median([(2 + 3) / 2, (1 + 2) / 2]))
+    assert m["knee_kp_at_push_off"] == pytest.approx(np.median([8, 9]))  # the bounce's push-off (20) is no hop's
+    assert hop_metrics(infos, dt)["knee_kp_at_push_off"] == m["knee_kp_at_push_off"]  # in the episode's metrics
+    cartesian = [{k: v for k, v in info.items() if k != "kp"} for info in infos]  # a task-space command: no kp
+    assert np.isnan(list(knee_stiffness(cartesian, dt).values())).all()
 
 
 def test_landing_ratio_is_the_stance_peak_over_the_passive_legs_for_the_same_fall():

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import itertools
 from importlib import resources
 from typing import Any
 
@@ -21,6 +22,9 @@ BODY_WEIGHT = TOTAL_MASS * 9.81  # N
 FOOT_STIFFNESS, FOOT_DAMPING = 2.0e4, 150.0  # N/m and N s/m of the foot's rubber contact
 #: a flight phase shorter than this (s) is a bounce, not a hop
 MIN_FLIGHT_TIME = 0.1
+#: s, the window before a hop's touchdown and before the lift-off that starts it, over which the knee's
+#: stiffness is read (the paper's Fig. 4: low before touchdown, a spike at push-off)
+KNEE_WINDOW = 0.05
 #: m, the least mean jump height of a hopping episode (a fresh policy can bounce)
 MIN_JUMP_HEIGHT = 0.1
 #: the passive leg of the landing reference: held bent (hip, knee; rad) with the ODRI gains (Nm/rad, Nm s/rad)
@@ -402,7 +406,8 @@ class HopperEnv(ImpedanceEnv):
         Returns ``hops`` (count), ``jump_height_mean`` and ``jump_height_max`` (m, 0 without
         hops), ``peak_force_bw``, the episode's peak ground force in body weights, and
         ``landing_ratio``, the median over the hops' landings of :func:`landing_ratios` (NaN
-        without a landing): 1 or less lands no harder than a passive leg falling as far.
+        without a landing): 1 or less lands no harder than a passive leg falling as far, and
+        ``knee_kp_before_touchdown`` and ``knee_kp_at_push_off`` (Nm/rad, :func:`knee_stiffness`).
         """
         heights, flight = [], []
         for info in infos + [{"in_contact": True}]:
@@ -419,6 +424,7 @@ class HopperEnv(ImpedanceEnv):
             "jump_height_max": float(np.max(heights)) if heights else 0.0,
             "peak_force_bw": max(info["contact_force"] for info in infos) / BODY_WEIGHT,
             "landing_ratio": float(np.median(ratios)) if ratios else float("nan"),
+            **knee_stiffness(infos, dt),
         }
 
     @classmethod
@@ -431,6 +437,33 @@ class HopperEnv(ImpedanceEnv):
         if len(episodes) > 1:
             figures["comparison.png"] = plots.hopper_comparison(episodes, dt)
         return figures
+
+
+def knee_stiffness(infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
+    """The knee's commanded stiffness around the hops (Nm/rad; the paper's Fig. 4, measured).
+
+    ``knee_kp_before_touchdown``: the median over the landed hops (flights of at least ``MIN_FLIGHT_TIME``
+    that end in a touchdown) of the knee's mean ``kp`` over the ``KNEE_WINDOW`` before touchdown.
+    ``knee_kp_at_push_off``: the median over the hops of the knee's peak ``kp`` over the ``KNEE_WINDOW``
+    of stance before the lift-off that starts them. NaN without such a hop, or where the steps carry no
+    joint stiffness (a task-space command's ``kx``).
+    """
+    window = max(1, round(KNEE_WINDOW / dt))
+    knee = HopperEnv.joint_names.index("knee")
+    if not infos or any("kp" not in info for info in infos):
+        return {"knee_kp_before_touchdown": float("nan"), "knee_kp_at_push_off": float("nan")}
+    kp = np.array([info["kp"][knee] for info in infos], dtype=float)
+    phases = [(contact, len(list(run))) for contact, run in itertools.groupby(info["in_contact"] for info in infos)]
+    before_touchdown, push_off, start = [], [], 0
+    for i, (contact, length) in enumerate(phases):
+        if not contact and length * dt >= MIN_FLIGHT_TIME:
+            if i > 0:  # a stance before it: its lift-off starts this hop
+                push_off.append(kp[max(start - window, start - phases[i - 1][1]):start].max())
+            if i + 1 < len(phases):  # it ends in a touchdown
+                before_touchdown.append(kp[max(start + length - window, start):start + length].mean())
+        start += length
+    return {"knee_kp_before_touchdown": float(np.median(before_touchdown)) if before_touchdown else float("nan"),
+            "knee_kp_at_push_off": float(np.median(push_off)) if push_off else float("nan")}
 
 
 def landing_ratios(infos: list[dict[str, Any]], dt: float, curve: tuple[np.ndarray, np.ndarray]) -> list[float]:
