@@ -20,11 +20,12 @@ A sweep config is YAML::
                                                   # {per_seed: [0, 1, 2]}: seed s takes value s mod 3
         seeds: [0, 1, 2]                          # optional, per arm
         hyperparams: {noise_std: 0.2}             # optional, per arm
+        algo: ddpg                                # optional, per arm (or a list): replaces the sweep's
 
-The grid is algo x arms x env kwargs x seeds; each trial is one :func:`sb3_vic.training.train`
-run. Trials start in the order listed (arm by arm, each arm's seeds in turn: list an arm once per seed,
-as ``sweeps/paper/arm_study_height.yml`` does, to run the arms seed by seed), in parallel as Ray tasks, one
-CPU (and one torch thread) each by default;
+The grid is algo x arms x env kwargs x seeds (an arm with its own algo runs with that one only);
+each trial is one :func:`sb3_vic.training.train` run. Trials start in the order listed (arm by arm,
+each arm's seeds in turn: list an arm once per seed, as ``sweeps/paper/arm_study_height.yml`` does, to
+run the arms seed by seed), in parallel as Ray tasks, one CPU (and one torch thread) each by default;
 ``--address`` joins an existing cluster (a ``host:port`` where nothing answers is an error
 within 5 s). Each trial trains in a temporary folder of the node that runs it and sends its run
 folder back, which the driver unpacks into ``<out>/trials/<trial>/attempt_<n>/``: results reach
@@ -132,8 +133,7 @@ def load_sweep(path: Path) -> dict[str, Any]:
     if int(sweep.get("seeds_per_process", 1)) > 1:
         from sb3_vic.groups import GROUPABLE, groupable_learners
 
-        algos = sweep.get("algo", "td3")
-        for algo in algos if isinstance(algos, list) else [algos]:
+        for algo in sorted({trial.algo for trial in expand(sweep)}):
             if (algo, sweep.get("backend", "sb3")) not in GROUPABLE:
                 raise ConfigError(f"{path}: seeds_per_process {sweep['seeds_per_process']} groups seeds of SBX's "
                                   f"learners only ({groupable_learners()}), not {algo} on "
@@ -153,19 +153,29 @@ def expand(sweep: dict[str, Any]) -> list[Trial]:
     """Every trial of the grid: algo x arm x env-kwarg grid x seeds. An env kwarg given as
     ``{per_seed: [v0, v1, ...]}`` is no axis: the trial of seed ``s`` takes ``v[s % len(v)]``
     (the paper's arm trainings: "each with a different circle")."""
-    algos = sweep.get("algo", "td3")
-    trials = []
-    for algo in algos if isinstance(algos, list) else [algos]:
+    algos = _as_list(sweep.get("algo", "td3"))
+    pairs = []  # (algo, arm), arm by arm for each of the sweep's algos; an arm's own algos with the first
+    for algo in algos:
         for arm in sweep["arms"]:
-            kwargs = arm.get("env_kwargs") or {}
-            per_seed = {k: v["per_seed"] for k, v in kwargs.items() if _is_per_seed(v)}
-            grid = {k: v if isinstance(v, list) else [v] for k, v in kwargs.items() if k not in per_seed}
-            for values in itertools.product(*grid.values()):
-                for seed in arm.get("seeds", sweep["seeds"]):
-                    chosen = {k: v[int(seed) % len(v)] for k, v in per_seed.items()}
-                    trials.append(Trial(algo, arm["env"], {**dict(zip(grid, values)), **chosen}, int(seed),
-                                        dict(arm.get("hyperparams") or {}), tuple(per_seed)))
+            if "algo" not in arm:
+                pairs.append((algo, arm))
+            elif algo == algos[0]:
+                pairs += [(own, arm) for own in _as_list(arm["algo"])]
+    trials = []
+    for algo, arm in pairs:
+        kwargs = arm.get("env_kwargs") or {}
+        per_seed = {k: v["per_seed"] for k, v in kwargs.items() if _is_per_seed(v)}
+        grid = {k: v if isinstance(v, list) else [v] for k, v in kwargs.items() if k not in per_seed}
+        for values in itertools.product(*grid.values()):
+            for seed in arm.get("seeds", sweep["seeds"]):
+                chosen = {k: v[int(seed) % len(v)] for k, v in per_seed.items()}
+                trials.append(Trial(algo, arm["env"], {**dict(zip(grid, values)), **chosen}, int(seed),
+                                    dict(arm.get("hyperparams") or {}), tuple(per_seed)))
     return trials
+
+
+def _as_list(value: Any) -> list:
+    return value if isinstance(value, list) else [value]
 
 
 def _is_per_seed(value: Any) -> bool:

@@ -14,6 +14,8 @@ A tune config is YAML::
                                        # scores their mean (SBX's td3, ddpg, sac: backend: sbx)
     backend: sbx                       # optional: sb3 (default) or sbx
     startup_trials: 10                 # optional: TPE's random start-up trials (Optuna's default 10)
+    conf_file: sweeps/paper/hopper_study_zoo.yml   # optional: the entries the search starts from and
+                                       # the tuned ones complete (default: the packaged zoo config)
     arms:
       - env: sb3_vic/Hopper-Torque-v0
       - env: sb3_vic/Hopper-VariableGain-v0
@@ -29,8 +31,9 @@ Each arm is searched by Ray Tune with Optuna's TPE sampler (``OptunaSearch``; it
 ``startup_trials`` trials are random) and cut early by ASHA (``ASHAScheduler`` on the env steps,
 reduction factor 3), maximising the mean evaluation return; with ``seeds``, the mean over the seeds,
 which train in lockstep (:mod:`sb3_vic.groups`) so that ASHA compares every trial on all of them.
-Its first trial runs the id's packaged values (where they lie inside the search), so
-``tuning.md`` compares the tuned entry with the packaged one at the same seeds and budget.
+Its first trial runs the id's entry's values (``conf_file``'s, else the packaged one's; "packaged" in
+``tuning.md``) where they lie inside the search, so that the tuned entry is compared with the one it
+would replace at the same seeds and budget.
 Every arm gets the same ``trials`` and ``n_timesteps``: the equal effort a fair comparison of
 parametrisations needs. Each trial is an ordinary :func:`sb3_vic.training.train`
 run folder under ``<out>/<arm>/<trial>/`` (with ``seeds``, one per seed in ``<trial>/seed=<s>/``);
@@ -38,8 +41,8 @@ Ray Tune's own records are in ``<out>/<arm>/tune/``.
 
 Written to ``<out>/``, atomically, after each arm:
 
-- ``tuned.yml``: one rl_zoo3-format entry per arm's env id, the id's packaged entry with the
-  best trial's values (``n_timesteps`` stays the packaged one), for ``sb3_vic.train --conf-file``
+- ``tuned.yml``: one rl_zoo3-format entry per arm's env id, the id's entry (as above) with the
+  best trial's values (``n_timesteps`` stays the entry's), for ``sb3_vic.train --conf-file``
   and a sweep's ``conf_file``;
 - ``tuning.md``: each arm's trials, their values, the env steps they reached and their last
   evaluation score.
@@ -76,7 +79,7 @@ DISTRIBUTIONS = ("loguniform", "uniform", "choice")
 REDUCTION_FACTOR = 3
 STARTUP_TRIALS = 10  # Optuna TPE's n_startup_trials default
 #: the keys of a search that make an arm's tuning the same on resume
-SEARCH_KEYS = ("algo", "backend", "n_timesteps", "trials", "startup_trials", "eval_freq", "eval_episodes",
+SEARCH_KEYS = ("algo", "backend", "conf_file", "n_timesteps", "trials", "startup_trials", "eval_freq", "eval_episodes",
                "grace_period", "seed", "seeds", "search")
 
 
@@ -95,6 +98,7 @@ def load_tune_config(path: Path) -> dict[str, Any]:
     config.setdefault("seeds", [config["seed"]])
     config.setdefault("backend", "sb3")
     config.setdefault("startup_trials", STARTUP_TRIALS)
+    config.setdefault("conf_file", None)
     for key, minimum in (("n_timesteps", 1), ("trials", 1), ("eval_freq", 1), ("eval_episodes", 1),
                          ("startup_trials", 0)):
         if not is_int(config[key]) or config[key] < minimum:
@@ -133,7 +137,7 @@ def load_tune_config(path: Path) -> dict[str, Any]:
             raise ConfigError(f"{path}: two arms on {arm['env']}: tuned.yml holds one entry per env id, so "
                               "tune arms of one id with other env_kwargs in another config")
         seen[arm["env"]] = arm
-        zoo_entry(config["algo"], arm["env"])
+        zoo_entry(config["algo"], arm["env"], config["conf_file"])
     return config
 
 
@@ -225,7 +229,7 @@ def trainable(params: dict[str, Any], *, arm: dict[str, Any], tuning: dict[str, 
     torch.set_num_threads(1)
     overrides = {**overrides_of(params), "n_timesteps": tuning["n_timesteps"]}
     seeds = tuning["seeds"]
-    configs = [run_config(tuning["algo"], arm["env"], seed, None, overrides, arm.get("env_kwargs"),
+    configs = [run_config(tuning["algo"], arm["env"], seed, tuning["conf_file"], overrides, arm.get("env_kwargs"),
                           tuning["backend"]) for seed in seeds]
     trial_dir = Path(folder) / tune.get_context().get_trial_id()
     run_dirs = [trial_dir] if len(seeds) == 1 else [trial_dir / f"seed={seed}" for seed in seeds]
@@ -262,7 +266,7 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
     from ray.tune.search.optuna import OptunaSearch
 
     folder = Path(tuning["out"]).resolve() / arm_name(arm)
-    start = packaged_point(zoo_entry(tuning["algo"], arm["env"])[0], tuning["search"])
+    start = packaged_point(zoo_entry(tuning["algo"], arm["env"], tuning["conf_file"])[0], tuning["search"])
     sampler = TPESampler(seed=tuning["seed"], n_startup_trials=tuning["startup_trials"])
     searcher = OptunaSearch(metric="score", mode="max", sampler=sampler,
                             points_to_evaluate=[start] if start is not None else None)
@@ -290,8 +294,8 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
 
 
 def tuned_entry(arm: dict[str, Any], tuning: dict[str, Any], best: dict[str, Any]) -> dict[str, Any]:
-    """The arm's id's packaged zoo entry with the best trial's values."""
-    return {**zoo_entry(tuning["algo"], arm["env"])[0], **overrides_of(best["params"])}
+    """The arm's id's entry (``conf_file``'s, else the packaged one) with the best trial's values."""
+    return {**zoo_entry(tuning["algo"], arm["env"], tuning["conf_file"])[0], **overrides_of(best["params"])}
 
 
 def markdown(results: dict[str, list[dict[str, Any]]], tuning: dict[str, Any]) -> str:
@@ -328,8 +332,9 @@ def run_tuning(tuning: dict[str, Any], address: str | None = None, workers: int 
     recorded = yaml.safe_load(record_path.read_text()) if record_path.exists() else {}
     search = {key: tuning[key] for key in SEARCH_KEYS}
     before = recorded.get("search") or {}
-    # a tuning recorded before seeds, backend and startup_trials existed ran their defaults
-    before = {"backend": "sb3", "startup_trials": STARTUP_TRIALS, "seeds": [before.get("seed", 0)], **before}
+    # a tuning recorded before seeds, backend, conf_file and startup_trials existed ran their defaults
+    before = {"backend": "sb3", "conf_file": None, "startup_trials": STARTUP_TRIALS,
+              "seeds": [before.get("seed", 0)], **before}
     if tuned and before != search:
         raise ConfigError(f"{out} holds a tuning with another search ({recorded.get('search')!r}); give this one "
                           "another out folder, or restore the search it ran with")

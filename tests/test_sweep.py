@@ -39,6 +39,16 @@ def test_grid_expansion():
     assert [(t.algo, t.seed) for t in trials[:3]] == [("td3", 0), ("td3", 1), ("td3", 2)]  # the listed order
 
 
+def test_an_arm_with_its_own_algo_runs_with_that_one_only_in_the_listed_order():
+    sweep = {"algo": ["td3", "sac"], "seeds": [0], "arms": [
+        {"env": "sb3_vic/Hopper-VariableGain-v0", "algo": "ddpg"},
+        {"env": "sb3_vic/Hopper-FixedGain-v0"},
+        {"env": "sb3_vic/Hopper-Torque-v0", "algo": ["ddpg", "td3"]}]}
+    assert [t.arm for t in expand(sweep)] == [
+        "ddpg Hopper-VariableGain-v0", "td3 Hopper-FixedGain-v0", "ddpg Hopper-Torque-v0", "td3 Hopper-Torque-v0",
+        "sac Hopper-FixedGain-v0"]
+
+
 def test_an_arm_listed_once_per_seed_runs_seed_by_seed_as_one_arm():
     sweep = {"seeds": [0], "arms": [{"env": f"sb3_vic/Hopper-{control}-v0", "seeds": [seed]}
                                     for seed in (0, 1) for control in ("VariableGain", "FixedGain")]}

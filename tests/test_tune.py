@@ -130,11 +130,17 @@ def test_a_failed_trial_is_recorded_the_best_comes_from_the_others_and_an_arm_th
 
 
 def test_a_trial_scored_on_two_seeds_trains_both_in_lockstep_and_reports_their_mean(tmp_path):
-    out = tmp_path / "out"
-    text = CONFIG.format(out=out).replace("trials: 2", "trials: 2\nseeds: [0, 1]\nbackend: sbx\nstartup_trials: 1")
+    """Also: a conf_file's entry is where the search starts and what the tuned entry completes."""
+    out, study = tmp_path / "out", REPO / "sweeps" / "paper" / "hopper_study_zoo.yml"
+    text = CONFIG.format(out=out).replace("trials: 2", "trials: 2\nseeds: [0, 1]\nbackend: sbx\nstartup_trials: 1"
+                                          f"\nconf_file: {study}")
     tuning = load_tune_config(write(tmp_path, text))
-    run_tuning(tuning)
+    tuned = yaml.safe_load(run_tuning(tuning).read_text())["sb3_vic/Hopper-FixedGain-v0"]
+    study_entry = yaml.safe_load(study.read_text())["sb3_vic/Hopper-FixedGain-v0"]
+    assert tuned["n_timesteps"] == study_entry["n_timesteps"] == 150000 and tuned["train_freq"] == 4
     trials = yaml.safe_load((out / "tuning.yml").read_text())["results"]["Hopper-FixedGain-v0"]
+    (start,) = [t for t in trials if t["packaged"]]
+    assert start["params"]["learning_rate"] == study_entry["learning_rate"]
     finished = [t for t in trials if t["env_steps"] == 400]
     assert finished  # ASHA keeps the best trial to the end
     for t in finished:
