@@ -13,6 +13,8 @@
 #   checks when it resumes) and its seeds 2-4 run there, so that one report compares the five arms on the same seeds.
 # - Whatever it finds is reported, also if no gain solves: then the panel's Cartesian fixed arm is the default
 #   500 N/m and docs/TASK_SPACE.md says that softer gains did not solve either.
+# Cost measured on 2026-12-19: the first group (2 seeds) reached 170k steps in 62 minutes beside another group and
+# the test suite, so a group takes ~1.8 h rather than the 35-45 minutes estimated above (the benchmark's rate).
 out: sweeps/results/arm_cartesian_kx
 algo: sac
 backend: sbx

@@ -24,6 +24,10 @@
 # - "Degrades least": per arm, the drop from ideal to "all of them" in mean return, trained with randomisation,
 #   compared between variable gain and the fixed gain by P(smaller drop) with its CI.
 # - At 5 seeds an arm the verdicts are provisional, with their intervals.
+# Grouping changed on 2026-12-19, before any trial ran (an execution setting; the trials, arms and rules are the
+# same): seeds_per_process 5 -> 2, and the cost above was the benchmark's rate, not a study's. Measured on the KUKA
+# height panel the same day: a group of 5 SAC seeds reached 70k of 300k steps in 62 minutes beside another group
+# (~4.5 h, longer than a sitting, which then loses it); a group of 2 reached 170k in those 62 minutes (~1.8 h).
 out: sweeps/results/arm_randomized_height
 algo: sac
 backend: sbx
@@ -31,7 +35,7 @@ n_timesteps: 300000
 seeds: [0, 1, 2, 3, 4]
 eval_freq: 10000
 eval_episodes: 5
-seeds_per_process: 5
+seeds_per_process: 2
 arms:
   - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: {actuator: randomized, circle: {per_seed: [0, 1, 2, 3, 4, 5]}}}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {actuator: randomized, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]], circle: {per_seed: [0, 1, 2, 3, 4, 5]}}}

@@ -37,6 +37,10 @@
 #   fraction at least the joint arm's; "better" where P(Cartesian > joint) on final returns has a 95 % CI above
 #   0.5, "worse" below, "no difference shown" if the CI contains 0.5;
 # - at 5 seeds the verdict is written as provisional, with its intervals.
+# Grouping changed on 2026-12-19, with no trial of a group finished (an execution setting; the trials, arms and rules
+# are the same): seeds_per_process 5 -> 2. Measured: the Cartesian variable-gain group of 5 reached 70k of its 300k
+# steps in 62 minutes beside a group of 2 and the test suite (~4.5 h in all), longer than a sitting, so a sitting
+# cut off lost it; a group of 2 (sweeps/paper/arm_cartesian_kx.yml's) reached 170k in the same 62 minutes (~1.8 h).
 out: sweeps/results/arm_study_height
 algo: sac
 backend: sbx
@@ -44,7 +48,7 @@ n_timesteps: 300000
 seeds: [0, 1, 2, 3, 4]
 eval_freq: 10000
 eval_episodes: 5
-seeds_per_process: 5
+seeds_per_process: 2
 arms:
   - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: &circles {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}, seeds: [0]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *circles, seeds: [0]}

@@ -17,6 +17,10 @@
 #   95 % CIs), P(variable > best fixed) on final returns with its CI (a win where the CI lies above 0.5),
 #   first-solved steps and the robustness table. "Carries over" where the Panda's ordering and the sign of its
 #   verdict are the KUKA's; at 5 seeds the verdict is provisional, with its intervals.
+# Grouping changed on 2026-12-19, before any trial ran (an execution setting; the trials, arms and rules are the
+# same): seeds_per_process 5 -> 2, and the cost above was the benchmark's rate, not a study's. Measured on the KUKA
+# height panel the same day: a group of 5 SAC seeds reached 70k of 300k steps in 62 minutes beside another group
+# (~4.5 h, longer than a sitting, which then loses it); a group of 2 reached 170k in those 62 minutes (~1.8 h).
 out: sweeps/results/panda_study_height
 algo: sac
 backend: sbx
@@ -24,7 +28,7 @@ n_timesteps: 300000
 seeds: [0, 1, 2, 3, 4]
 eval_freq: 10000
 eval_episodes: 5
-seeds_per_process: 5
+seeds_per_process: 2
 arms:
   - {env: sb3_vic/PandaCircleHeight-FixedGain-v0, env_kwargs: &circles {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}, seeds: [0, 1]}
   - {env: sb3_vic/PandaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[180.0, 180.0, 180.0, 180.0, 75.0, 45.0, 15.0]]}, seeds: [0, 1]}
