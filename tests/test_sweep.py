@@ -226,6 +226,29 @@ def test_a_sweep_that_would_pool_two_setups_under_one_label_is_refused(tmp_path)
     assert len(load_sweep(path)["arms"]) == 2  # told apart by the filter: two labels, two arms
 
 
+def test_every_committed_sweep_and_tune_config_loads_and_resolves_each_arms_entry(monkeypatch):
+    """The studies' files are the package's record: a code change that makes one unreadable, or one of its arms
+    lose its zoo entry or id, fails here rather than at the next sitting's resume."""
+    from sb3_vic.config import load_yaml
+    from sb3_vic.tune import load_tune_config
+
+    root = Path(__file__).resolve().parents[1]
+    monkeypatch.chdir(root)  # conf_file paths are relative to the repository
+    checked = 0
+    for path in sorted((root / "sweeps").glob("*/*.yml")):
+        config = load_yaml(path)
+        if not isinstance(config, dict) or "arms" not in config:
+            continue  # a zoo config
+        if "search" in config:
+            load_tune_config(path)
+        else:
+            sweep = load_sweep(path)
+            for trial in {(t.algo, t.env_id, json.dumps(t.hyperparams)): t for t in expand(sweep)}.values():
+                trial_config(trial, sweep)
+        checked += 1
+    assert checked >= 40
+
+
 def fixture_sweep(tmp_path, finals_by_arm):
     """A sweep folder written by hand: each trial's evaluations end at its final score."""
     root = tmp_path / "fixture"
