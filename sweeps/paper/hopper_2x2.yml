@@ -33,7 +33,8 @@
 #   filter, if TD3 without it reads otherwise than TD3 with it; the two together, if only DDPG without the filter
 #   reads otherwise; neither, if no cell reads otherwise. The paper's claim "appears" in a cell that variable gain wins.
 # - Best policies (the paper's count above a score): the fraction of an arm's trials whose final score is at least
-#   200, the study's pooled median final score of its three PD arms (208.6, seeds 0-9) rounded down, per cell.
+#   200, the study's pooled median final score of its three PD arms (208.6, seeds 0-9) rounded down, per cell
+#   (the report's solved column under `python -m sb3_vic.report sweeps/results/hopper_2x2 --solved 200`).
 # - Also reported per cell, from the report: solved fractions (score >= 100), median first-solved steps, landing
 #   ratio, gain chatter and Fig. 4's shape (knee_kp_before_touchdown, knee_kp_at_push_off; the study's trials
 #   predate these metrics, so their values come from their saved final episodes: variable gain 1.9 and 3.3 Nm/rad).
