@@ -266,6 +266,8 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
     from ray.tune.search.optuna import OptunaSearch
 
     folder = Path(tuning["out"]).resolve() / arm_name(arm)
+    if tuning["conf_file"]:  # Ray Tune runs a trial in its own folder: a relative path would not resolve there
+        tuning = {**tuning, "conf_file": str(Path(tuning["conf_file"]).resolve())}
     start = packaged_point(zoo_entry(tuning["algo"], arm["env"], tuning["conf_file"])[0], tuning["search"])
     sampler = TPESampler(seed=tuning["seed"], n_startup_trials=tuning["startup_trials"])
     searcher = OptunaSearch(metric="score", mode="max", sampler=sampler,

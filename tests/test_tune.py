@@ -129,11 +129,12 @@ def test_a_failed_trial_is_recorded_the_best_comes_from_the_others_and_an_arm_th
     assert "\n" not in str(stop.value)
 
 
-def test_a_trial_scored_on_two_seeds_trains_both_in_lockstep_and_reports_their_mean(tmp_path):
+def test_a_trial_scored_on_two_seeds_trains_both_in_lockstep_and_reports_their_mean(tmp_path, monkeypatch):
     """Also: a conf_file's entry is where the search starts and what the tuned entry completes."""
     out, study = tmp_path / "out", REPO / "sweeps" / "paper" / "hopper_study_zoo.yml"
+    monkeypatch.chdir(REPO)  # the conf_file relative to the current directory, as the committed tunings give it
     text = CONFIG.format(out=out).replace("trials: 2", "trials: 2\nseeds: [0, 1]\nbackend: sbx\nstartup_trials: 1"
-                                          f"\nconf_file: {study}")
+                                          "\nconf_file: sweeps/paper/hopper_study_zoo.yml")
     tuning = load_tune_config(write(tmp_path, text))
     tuned = yaml.safe_load(run_tuning(tuning).read_text())["sb3_vic/Hopper-FixedGain-v0"]
     study_entry = yaml.safe_load(study.read_text())["sb3_vic/Hopper-FixedGain-v0"]
