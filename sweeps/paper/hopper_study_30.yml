@@ -15,6 +15,11 @@
 #   and first-solved steps are restated from the same report.
 # - Each arm is checked flat by the study's rule (mean of its last three evaluations within 5 % of the three
 #   before); an arm that is not is reported as still rising, as the study did.
+# Observed on 2026-12-19 after the first group (variable gain, seeds 10-14), the rules above unchanged: its last
+# evaluations (184-216, mean 200.9) sit above the study's SB3 variable-gain seeds 0-9 (42-225, mean 152.5;
+# P(grouped > study) = 0.84 by the pair count). The groups check that licenses pooling ran Kp 10 only, so the
+# verdict pools as the rule says and, beside it, also reports this folder's SBX seeds apart from the study's SB3
+# ones, per arm, so that a backend effect on variable gain is visible rather than pooled away.
 out: sweeps/results/hopper_study_30
 algo: td3
 backend: sbx
