@@ -130,17 +130,18 @@ def load_sweep(path: Path) -> dict[str, Any]:
     for key, minimum in (("eval_freq", -1), ("eval_episodes", 1), ("seeds_per_process", 1)):
         if key in sweep and not (is_int(sweep[key]) and sweep[key] >= minimum):
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {sweep[key]!r}")
+    trials = expand(sweep)
     if int(sweep.get("seeds_per_process", 1)) > 1:
         from sb3_vic.groups import GROUPABLE, groupable_learners
 
-        for algo in sorted({trial.algo for trial in expand(sweep)}):
+        for algo in sorted({trial.algo for trial in trials}):
             if (algo, sweep.get("backend", "sb3")) not in GROUPABLE:
                 raise ConfigError(f"{path}: seeds_per_process {sweep['seeds_per_process']} groups seeds of SBX's "
                                   f"learners only ({groupable_learners()}), not {algo} on "
                                   f"{sweep.get('backend', 'sb3')}: set "
                                   "backend: sbx, or drop seeds_per_process")
     hyperparams_of: dict[str, dict[str, Any]] = {}
-    for trial in expand(sweep):
+    for trial in trials:
         first = hyperparams_of.setdefault(trial.arm, trial.hyperparams)
         if first != trial.hyperparams:
             raise ConfigError(f"{path}: arm {trial.arm!r} is listed with hyperparams {first!r} and "
