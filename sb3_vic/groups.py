@@ -71,13 +71,14 @@ def groupable_learners() -> str:
     return ", ".join(f"{algo} on {backend}" for algo, backend in GROUPABLE)
 
 
-def check_groupable(config: dict[str, Any]) -> None:
-    """ConfigError unless ``config``'s learner and backend train in groups (:data:`GROUPABLE`)."""
-    pair = (config["algo"], config.get("backend", "sb3"))
-    if pair not in GROUPABLE:
-        raise ConfigError(f"{pair[0]} on {pair[1]} cannot train seeds in a group; those that can: "
-                          f"{groupable_learners()} "
-                          "(--backend sbx, pip install \"sb3_vic[sbx]\")")
+def check_groupable(algo: str, backend: str, asked_by: str = "--seeds",
+                    fix: str = 'use --backend sbx (pip install "sb3_vic[sbx]")') -> None:
+    """ConfigError unless ``algo`` on ``backend`` trains seeds in one process (:data:`GROUPABLE`).
+
+    asked_by: the setting that groups seeds, to begin the message; fix: how to mend it, to end it."""
+    if (algo, backend) not in GROUPABLE:
+        raise ConfigError(f"{asked_by} asks for seeds trained in one process, which only "
+                          f"{groupable_learners()} can do, not {algo} on {backend}: {fix}")
 
 
 def check_memory(per_seed_bytes: int, n_seeds: int, available_bytes: int) -> None:
@@ -446,7 +447,7 @@ def check_group_fits(config: dict[str, Any], n_seeds: int) -> None:
     """ConfigError unless ``config``'s learner groups and ``n_seeds`` of its replay buffers fit in memory."""
     import psutil
 
-    check_groupable(config)
+    check_groupable(config["algo"], config.get("backend", "sb3"))
     check_memory(replay_bytes_estimate(config), n_seeds, psutil.virtual_memory().available)
 
 

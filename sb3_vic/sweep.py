@@ -132,14 +132,12 @@ def load_sweep(path: Path) -> dict[str, Any]:
             raise ConfigError(f"{path}: {key} must be an integer >= {minimum}, got {sweep[key]!r}")
     trials = expand(sweep)
     if int(sweep.get("seeds_per_process", 1)) > 1:
-        from sb3_vic.groups import GROUPABLE, groupable_learners
+        from sb3_vic.groups import check_groupable
 
         for algo in sorted({trial.algo for trial in trials}):
-            if (algo, sweep.get("backend", "sb3")) not in GROUPABLE:
-                raise ConfigError(f"{path}: seeds_per_process {sweep['seeds_per_process']} groups seeds of SBX's "
-                                  f"learners only ({groupable_learners()}), not {algo} on "
-                                  f"{sweep.get('backend', 'sb3')}: set "
-                                  "backend: sbx, or drop seeds_per_process")
+            check_groupable(algo, sweep.get("backend", "sb3"),
+                            f"{path}: seeds_per_process {sweep['seeds_per_process']}",
+                            "set backend: sbx, or drop seeds_per_process")
     hyperparams_of: dict[str, dict[str, Any]] = {}
     for trial in trials:
         first = hyperparams_of.setdefault(trial.arm, trial.hyperparams)

@@ -106,7 +106,7 @@ def main(argv: list[str] | None = None) -> None:
         else:
             config, notes = resolve_config(args)
             if seeds is not None:
-                groups.check_groupable(config)
+                groups.check_groupable(config["algo"], config.get("backend", "sb3"))
         gym.make(config["env_id"], **runs.env_kwargs_of(config)).close()  # fail early on bad env kwargs
         algo_kwargs(config["hyperparams"], n_actions=1)  # ... and on bad hyperparameter strings
     except (ConfigError, ValueError) as error:

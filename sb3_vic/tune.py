@@ -113,12 +113,10 @@ def load_tune_config(path: Path) -> dict[str, Any]:
     if config["backend"] not in BACKENDS:
         raise ConfigError(f"{path}: backend must be one of {', '.join(BACKENDS)}, got {config['backend']!r}")
     if len(seeds) > 1:
-        from sb3_vic.groups import GROUPABLE, groupable_learners
+        from sb3_vic.groups import check_groupable
 
-        if (config["algo"], config["backend"]) not in GROUPABLE:
-            raise ConfigError(f"{path}: seeds {seeds} train in one process, which SBX's learners only do "
-                              f"({groupable_learners()}), not {config['algo']} on {config['backend']}: set "
-                              "backend: sbx, or give one seed")
+        check_groupable(config["algo"], config["backend"], f"{path}: seeds {seeds}",
+                        "set backend: sbx, or give one seed")
     config.setdefault("grace_period", min(2 * config["eval_freq"], config["n_timesteps"]))
     if not is_int(config["grace_period"]) or not config["eval_freq"] <= config["grace_period"] <= config[
             "n_timesteps"]:

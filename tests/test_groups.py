@@ -170,9 +170,9 @@ def test_a_group_resumes_after_ctrl_c_and_after_kill_9(tmp_path):
     (["--seeds", "1", "2", "1"], "--seeds names seed 1 more than once: each seed is one run"),
     (["--seeds", "5-2"], "--seeds takes non-negative integers and ranges FIRST-LAST with FIRST <= LAST"),
     (["--seeds", "two"], "--seeds takes non-negative integers"),
-    (["--seeds", "0", "1", "--backend", "sb3"], "td3 on sb3 cannot train seeds in a group; those that can: "
-                                                "td3 on sbx, ddpg on sbx, sac on sbx"),
-    (["--seeds", "0", "1", "--algo", "tqc", "--backend", "sbx"], "tqc on sbx cannot train seeds in a group"),
+    (["--seeds", "0", "1", "--backend", "sb3"], "--seeds asks for seeds trained in one process, which only "
+                                                "td3 on sbx, ddpg on sbx, sac on sbx can do, not td3 on sb3"),
+    (["--seeds", "0", "1", "--algo", "tqc", "--backend", "sbx"], "can do, not tqc on sbx: use --backend sbx"),
     (["--seeds", "0-9", "--hyperparams", "buffer_size:100000000000"], "a group of 10 seeds needs about"),
 ])
 def test_bad_seed_groups_are_one_line_errors(tmp_path, args, message):
@@ -250,5 +250,6 @@ def test_seeds_per_process_is_refused_for_a_learner_that_cannot_group(tmp_path):
 
     path = tmp_path / "sweep.yml"
     path.write_text(yaml.safe_dump({**group_sweep(tmp_path, {}, [0, 1]), "backend": "sb3"}))
-    with pytest.raises(ConfigError, match="seeds_per_process 2 groups seeds of SBX's learners only .*not td3 on sb3"):
+    with pytest.raises(ConfigError, match="seeds_per_process 2 asks for seeds trained in one process, "
+                                          "which only .* can do, not td3 on sb3"):
         load_sweep(path)
