@@ -409,14 +409,8 @@ class HopperEnv(ImpedanceEnv):
         without a landing): 1 or less lands no harder than a passive leg falling as far, and
         ``knee_kp_before_touchdown`` and ``knee_kp_at_push_off`` (Nm/rad, :func:`knee_stiffness`).
         """
-        heights, flight = [], []
-        for info in infos + [{"in_contact": True}]:
-            if not info["in_contact"]:
-                flight.append(info["base_height"])
-            elif flight:
-                if len(flight) * dt >= MIN_FLIGHT_TIME:
-                    heights.append(max(flight) - STRETCHED_HEIGHT)
-                flight = []
+        base = np.array([info["base_height"] for info in infos])
+        heights = [base[flight].max() - STRETCHED_HEIGHT for _, flight, _ in hops(infos, dt)]
         ratios = landing_ratios(infos, dt, passive_landing_curve())
         return {
             "hops": float(len(heights)),
@@ -439,6 +433,20 @@ class HopperEnv(ImpedanceEnv):
         return figures
 
 
+def hops(infos: list[dict[str, Any]], dt: float) -> list[tuple[slice | None, slice, slice | None]]:
+    """The episode's hops, as step slices ``(stance before, flight, stance after)``.
+
+    A hop is a flight (a run of steps without robot-ground contact) of at least ``MIN_FLIGHT_TIME``;
+    its stance before is None where the episode starts in it, its stance after None where the episode
+    ends in it. A stance runs from touchdown to the next lift-off, a bounce's included."""
+    runs, start = [], 0
+    for contact, run in itertools.groupby(info["in_contact"] for info in infos):
+        runs.append((contact, slice(start, start := start + len(list(run)))))
+    return [(runs[i - 1][1] if i > 0 else None, steps, runs[i + 1][1] if i + 1 < len(runs) else None)
+            for i, (contact, steps) in enumerate(runs)
+            if not contact and (steps.stop - steps.start) * dt >= MIN_FLIGHT_TIME]
+
+
 def knee_stiffness(infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
     """The knee's commanded stiffness around the hops (Nm/rad; the paper's Fig. 4, measured).
 
@@ -453,15 +461,11 @@ def knee_stiffness(infos: list[dict[str, Any]], dt: float) -> dict[str, float]:
     if not infos or any("kp" not in info for info in infos):
         return {"knee_kp_before_touchdown": float("nan"), "knee_kp_at_push_off": float("nan")}
     kp = np.array([info["kp"][knee] for info in infos], dtype=float)
-    phases = [(contact, len(list(run))) for contact, run in itertools.groupby(info["in_contact"] for info in infos)]
-    before_touchdown, push_off, start = [], [], 0
-    for i, (contact, length) in enumerate(phases):
-        if not contact and length * dt >= MIN_FLIGHT_TIME:
-            if i > 0:  # a stance before it: its lift-off starts this hop
-                push_off.append(kp[max(start - window, start - phases[i - 1][1]):start].max())
-            if i + 1 < len(phases):  # it ends in a touchdown
-                before_touchdown.append(kp[max(start + length - window, start):start + length].mean())
-        start += length
+    landed = hops(infos, dt)
+    before_touchdown = [kp[max(flight.stop - window, flight.start):flight.stop].mean()
+                        for _, flight, after in landed if after is not None]
+    push_off = [kp[max(flight.start - window, before.start):flight.start].max()
+                for before, flight, _ in landed if before is not None]
     return {"knee_kp_before_touchdown": float(np.median(before_touchdown)) if before_touchdown else float("nan"),
             "knee_kp_at_push_off": float(np.median(push_off)) if push_off else float("nan")}
 
@@ -482,20 +486,10 @@ def landing_ratios(infos: list[dict[str, Any]], dt: float, curve: tuple[np.ndarr
         raise ValueError("a landing reference curve is two equal-length sequences of at least 2 finite numbers: "
                          f"falls strictly increasing (m) and peaks positive and non-decreasing (body weights); got "
                          f"falls {falls.tolist()} and peaks {peaks.tolist()}")
-    ratios, flight, landing = [], [], None
-    for info in infos + [{"in_contact": False, "base_height": 0.0}]:
-        if info["in_contact"]:
-            if flight:  # touchdown
-                landing = [max(flight) - info["base_height"], 0.0] if len(flight) * dt >= MIN_FLIGHT_TIME else None
-                flight = []
-            if landing is not None:
-                landing[1] = max(landing[1], info["contact_force"] / BODY_WEIGHT)
-        else:
-            if landing is not None:  # lift-off ends the stance
-                ratios.append(landing[1] / float(np.interp(landing[0], falls, peaks)))
-                landing = None
-            flight.append(info["base_height"])
-    return ratios
+    base = np.array([info["base_height"] for info in infos])
+    force = np.array([info["contact_force"] for info in infos]) / BODY_WEIGHT
+    return [force[stance].max() / float(np.interp(base[flight].max() - base[stance.start], falls, peaks))
+            for _, flight, stance in hops(infos, dt) if stance is not None]
 
 
 @functools.lru_cache(maxsize=1)
