@@ -32,7 +32,7 @@ Each arm is searched by Ray Tune with Optuna's TPE sampler (``OptunaSearch``; it
 reduction factor 3), maximising the mean evaluation return; with ``seeds``, the mean over the seeds,
 which train in lockstep (:mod:`sb3_vic.groups`) so that ASHA compares every trial on all of them.
 Its first trial runs the id's entry's values (``conf_file``'s, else the packaged one's; "packaged" in
-``tuning.md``) where they lie inside the search, so that the tuned entry is compared with the one it
+``tuning.md``) where they lie inside the search (else ``tuning.md`` names those it cannot draw), so that the tuned entry is compared with the one it
 would replace at the same seeds and budget.
 Every arm gets the same ``trials`` and ``n_timesteps``: the equal effort a fair comparison of
 parametrisations needs. Each trial is an ordinary :func:`sb3_vic.training.train`
@@ -180,10 +180,11 @@ def param_space(search: dict[str, Any]) -> dict[str, Any]:
     return space
 
 
-def packaged_point(entry: dict[str, Any], search: dict[str, Any]) -> dict[str, Any] | None:
-    """The packaged entry's values of the searched hyperparameters, as a point of ``param_space``, or
-    None if one lies outside the search (then the search cannot start from it)."""
-    point = {}
+def entry_point(entry: dict[str, Any], search: dict[str, Any]) -> tuple[dict[str, Any] | None, list[str]]:
+    """The entry's values of the searched hyperparameters as a point of ``param_space``, and those the
+    search cannot draw (``"learning_starts 5000 (choice [1000, 2000])"``); the point is None when there are
+    any, for then the search cannot start from the entry."""
+    point, outside = {}, []
     for name, spec in search.items():
         kind, values = next(iter(spec.items()))
         if name == "net_arch":
@@ -191,15 +192,13 @@ def packaged_point(entry: dict[str, Any], search: dict[str, Any]) -> dict[str, A
             value = (parse_value(policy_kwargs) if isinstance(policy_kwargs, str) else policy_kwargs).get("net_arch")
         else:
             value = entry.get(name)
-        if kind == "choice":
-            if value not in values:
-                return None
+        if kind == "choice" and value in values:
             point[name] = str(value) if isinstance(value, list) else value
-        elif value is None or not values[0] <= value <= values[1]:
-            return None
-        else:
+        elif kind != "choice" and value is not None and values[0] <= value <= values[1]:
             point[name] = float(value)
-    return point
+        else:
+            outside.append(f"{name} {value} ({kind} {values})")
+    return (None if outside else point), outside
 
 
 def overrides_of(params: dict[str, Any]) -> dict[str, Any]:
@@ -266,7 +265,7 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
     folder = Path(tuning["out"]).resolve() / arm_name(arm)
     if tuning["conf_file"]:  # Ray Tune runs a trial in its own folder: a relative path would not resolve there
         tuning = {**tuning, "conf_file": str(Path(tuning["conf_file"]).resolve())}
-    start = packaged_point(zoo_entry(tuning["algo"], arm["env"], tuning["conf_file"])[0], tuning["search"])
+    start, _ = entry_point(zoo_entry(tuning["algo"], arm["env"], tuning["conf_file"])[0], tuning["search"])
     sampler = TPESampler(seed=tuning["seed"], n_startup_trials=tuning["startup_trials"])
     searcher = OptunaSearch(metric="score", mode="max", sampler=sampler,
                             points_to_evaluate=[start] if start is not None else None)
@@ -305,9 +304,16 @@ def markdown(results: dict[str, list[dict[str, Any]]], tuning: dict[str, Any]) -
              f"{tuning['startup_trials']} random), {tuning['n_timesteps']} env steps each at most (ASHA, grace period "
              f"{tuning['grace_period']}, reduction factor {REDUCTION_FACTOR}), scored on seed"
              + (f" {seeds[0]}" if len(seeds) == 1 else f"s {', '.join(map(str, seeds))} (their mean)"), ""]
+    arms = {arm_name(arm): arm for arm in tuning["arms"]}
     for arm, trials in results.items():
-        lines += [f"## {arm}", "", "| trial | " + " | ".join(names) + " | env steps | last score |",
-                  "|---|" + "---|" * (len(names) + 2)]
+        lines += [f"## {arm}", ""]
+        if arm in arms:
+            _, outside = entry_point(zoo_entry(tuning["algo"], arms[arm]["env"], tuning["conf_file"])[0],
+                                     tuning["search"])
+            if outside:
+                lines += [f"No trial ran the entry's values, for the search cannot draw them: "
+                          f"{'; '.join(outside)}.", ""]
+        lines += ["| trial | " + " | ".join(names) + " | env steps | last score |", "|---|" + "---|" * (len(names) + 2)]
         for t in trials:
             values = " | ".join(_short(t["params"].get(n)) for n in names)
             score = "failed" if math.isnan(t["score"]) else f"{t['score']:.1f}"

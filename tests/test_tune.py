@@ -163,3 +163,14 @@ def test_a_tuning_recorded_before_seeds_and_startup_trials_existed_still_resumes
     path = write(tmp_path, (REPO / "sweeps" / "paper" / "tune_hopper.yml").read_text().replace(
         "out: sweeps/tuning/hopper", f"out: {out}"))
     assert run_tuning(load_tune_config(path)) == out / "tuned.yml"
+
+
+def test_the_search_starts_from_the_entry_only_where_it_can_draw_its_values():
+    from sb3_vic.tune import entry_point
+
+    search = yaml.safe_load(CONFIG.format(out="x"))["search"]
+    entry = {"learning_rate": 1e-3, "learning_starts": 5000, "policy_kwargs": "dict(net_arch=[64, 64])"}
+    assert entry_point(entry, search) == ({"learning_rate": 1e-3, "net_arch": "[64, 64]", "learning_starts": 5000}, [])
+    point, outside = entry_point({**entry, "learning_rate": 0.01, "learning_starts": 1000}, search)
+    assert point is None
+    assert outside == ["learning_rate 0.01 (loguniform [0.0001, 0.003])", "learning_starts 1000 (choice [100, 5000])"]
