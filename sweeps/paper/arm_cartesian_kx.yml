@@ -15,6 +15,8 @@
 #   500 N/m and docs/TASK_SPACE.md says that softer gains did not solve either.
 # Cost measured on 2026-12-19: the first group (2 seeds) reached 170k steps in 62 minutes beside another group and
 # the test suite, so a group takes ~1.8 h rather than the 35-45 minutes estimated above (the benchmark's rate).
+# Chosen on 2026-12-19: kx 150 N/m (median final return of seeds 0-1: 1652, against 1412 at 500 N/m and 1216 at
+# 50 N/m); groups 2 and 3 ran side by side, 3,317 s and 3,283 s (a group of 2 beside a group of 2: ~55 minutes).
 out: sweeps/results/arm_cartesian_kx
 algo: sac
 backend: sbx

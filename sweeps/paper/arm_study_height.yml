@@ -41,6 +41,11 @@
 # are the same): seeds_per_process 5 -> 2. Measured: the Cartesian variable-gain group of 5 reached 70k of its 300k
 # steps in 62 minutes beside a group of 2 and the test suite (~4.5 h in all), longer than a sitting, so a sitting
 # cut off lost it; a group of 2 (sweeps/paper/arm_cartesian_kx.yml's) reached 170k in the same 62 minutes (~1.8 h).
+# The Cartesian best fixed gain, chosen on 2026-12-19 by sweeps/paper/arm_cartesian_kx.yml's rule (the higher median
+# final return of seeds 0-1): kx 150 N/m per position axis (1625, 1678; median 1652), over the default 500 N/m (1465,
+# 1358; 1412) and 50 N/m (1240, 1191; 1216). Its seeds 0 and 1 are that sweep's trials, copied; seeds 2-4 run here,
+# after the Cartesian variable gain's seeds and before the seeds 5-9 extension. Measured the same day: a group of 2
+# seeds takes 55 minutes beside another group of 2 (the kx choice's groups 2 and 3: 3,317 s and 3,283 s).
 out: sweeps/results/arm_study_height
 algo: sac
 backend: sbx
@@ -66,6 +71,7 @@ arms:
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *circles, seeds: [4]}
   - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [4]}
   - {env: sb3_vic/KukaCircleHeight-CartesianVariableGain-v0, env_kwargs: *circles, seeds: [0, 1, 2, 3, 4]}
+  - {env: sb3_vic/KukaCircleHeight-CartesianFixedGain-v0, env_kwargs: {<<: *circles, kx: [[150.0, 150.0, 150.0]]}, seeds: [0, 1, 2, 3, 4]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: &soft_fixed_gain {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, seeds: [0]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [1]}
   - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [2]}
