@@ -32,8 +32,8 @@ Each arm is searched by Ray Tune with Optuna's TPE sampler (``OptunaSearch``; it
 reduction factor 3), maximising the mean evaluation return; with ``seeds``, the mean over the seeds,
 which train in lockstep (:mod:`sb3_vic.groups`) so that ASHA compares every trial on all of them.
 Its first trial runs the id's entry's values (``conf_file``'s, else the packaged one's; "packaged" in
-``tuning.md``) where they lie inside the search (else ``tuning.md`` names those it cannot draw), so that the tuned entry is compared with the one it
-would replace at the same seeds and budget.
+``tuning.md``) where they lie inside the search (else ``tuning.md`` names those it cannot draw), so that
+the tuned entry is compared with the one it would replace at the same seeds and budget.
 Every arm gets the same ``trials`` and ``n_timesteps``: the equal effort a fair comparison of
 parametrisations needs. Each trial is an ordinary :func:`sb3_vic.training.train`
 run folder under ``<out>/<arm>/<trial>/`` (with ``seeds``, one per seed in ``<trial>/seed=<s>/``);

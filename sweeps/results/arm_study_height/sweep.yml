@@ -10,7 +10,7 @@ seeds:
 - 4
 eval_freq: 10000
 eval_episodes: 5
-seeds_per_process: 5
+seeds_per_process: 2
 arms:
 - env: sb3_vic/KukaCircleHeight-VariableGain-v0
   env_kwargs: &id001
@@ -82,6 +82,19 @@ arms:
   - 4
 - env: sb3_vic/KukaCircleHeight-CartesianVariableGain-v0
   env_kwargs: *id001
+  seeds:
+  - 0
+  - 1
+  - 2
+  - 3
+  - 4
+- env: sb3_vic/KukaCircleHeight-CartesianFixedGain-v0
+  env_kwargs:
+    circle: *id002
+    kx:
+    - - 150.0
+      - 150.0
+      - 150.0
   seeds:
   - 0
   - 1
