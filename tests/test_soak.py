@@ -1,7 +1,7 @@
 """Soak: random actions across every id, no error, bounded memory.
 
 The default suite runs 40k env steps (about 10-20 s) with the same memory bound as the full soak; the full
-1e6 steps run with ``pytest -m benchmark tests/test_soak.py -s`` (about 10 minutes on 2 cores).
+1e6 steps run with ``pytest -m benchmark -n 0 tests/test_soak.py -s`` (about 10 minutes on 2 cores).
 """
 
 import os
