@@ -71,14 +71,17 @@ def groupable_learners() -> str:
     return ", ".join(f"{algo} on {backend}" for algo, backend in GROUPABLE)
 
 
-def check_groupable(algo: str, backend: str, asked_by: str = "--seeds",
-                    fix: str = 'use --backend sbx (pip install "sb3_vic[sbx]")') -> None:
+def check_groupable(algo: str, backend: str, asked_by: str = "--seeds", undo: str = "drop --seeds") -> None:
     """ConfigError unless ``algo`` on ``backend`` trains seeds in one process (:data:`GROUPABLE`).
 
-    asked_by: the setting that groups seeds, to begin the message; fix: how to mend it, to end it."""
+    asked_by: the setting that groups seeds, to begin the message; undo: how to train them one a process,
+    the message's last way out (the first is the backend or the learners that can group)."""
     if (algo, backend) not in GROUPABLE:
+        algos = sorted({a for a, b in GROUPABLE if b == backend})
+        change = (f"use {' or '.join(algos)}" if algos
+                  else 'use backend sbx (pip install "sb3_vic[sbx]")')
         raise ConfigError(f"{asked_by} asks for seeds trained in one process, which only "
-                          f"{groupable_learners()} can do, not {algo} on {backend}: {fix}")
+                          f"{groupable_learners()} can do, not {algo} on {backend}: {change}, or {undo}")
 
 
 def check_memory(per_seed_bytes: int, n_seeds: int, available_bytes: int) -> None:

@@ -137,7 +137,7 @@ def load_sweep(path: Path) -> dict[str, Any]:
         for algo in sorted({trial.algo for trial in trials}):
             check_groupable(algo, sweep.get("backend", "sb3"),
                             f"{path}: seeds_per_process {sweep['seeds_per_process']}",
-                            "set backend: sbx, or drop seeds_per_process")
+                            "drop seeds_per_process")
     hyperparams_of: dict[str, dict[str, Any]] = {}
     for trial in trials:
         first = hyperparams_of.setdefault(trial.arm, trial.hyperparams)

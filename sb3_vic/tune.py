@@ -115,8 +115,7 @@ def load_tune_config(path: Path) -> dict[str, Any]:
     if len(seeds) > 1:
         from sb3_vic.groups import check_groupable
 
-        check_groupable(config["algo"], config["backend"], f"{path}: seeds {seeds}",
-                        "set backend: sbx, or give one seed")
+        check_groupable(config["algo"], config["backend"], f"{path}: seeds {seeds}", "give one seed")
     config.setdefault("grace_period", min(2 * config["eval_freq"], config["n_timesteps"]))
     if not is_int(config["grace_period"]) or not config["eval_freq"] <= config["grace_period"] <= config[
             "n_timesteps"]:
@@ -265,7 +264,7 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
     folder = Path(tuning["out"]).resolve() / arm_name(arm)
     if tuning["conf_file"]:  # Ray Tune runs a trial in its own folder: a relative path would not resolve there
         tuning = {**tuning, "conf_file": str(Path(tuning["conf_file"]).resolve())}
-    start, _ = entry_point(zoo_entry(tuning["algo"], arm["env"], tuning["conf_file"])[0], tuning["search"])
+    start, _ = entry_point(arm_entry(arm, tuning), tuning["search"])
     sampler = TPESampler(seed=tuning["seed"], n_startup_trials=tuning["startup_trials"])
     searcher = OptunaSearch(metric="score", mode="max", sampler=sampler,
                             points_to_evaluate=[start] if start is not None else None)
@@ -292,9 +291,14 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
     return trials
 
 
+def arm_entry(arm: dict[str, Any], tuning: dict[str, Any]) -> dict[str, Any]:
+    """The arm's id's entry: ``conf_file``'s, else the packaged one."""
+    return zoo_entry(tuning["algo"], arm["env"], tuning["conf_file"])[0]
+
+
 def tuned_entry(arm: dict[str, Any], tuning: dict[str, Any], best: dict[str, Any]) -> dict[str, Any]:
-    """The arm's id's entry (``conf_file``'s, else the packaged one) with the best trial's values."""
-    return {**zoo_entry(tuning["algo"], arm["env"], tuning["conf_file"])[0], **overrides_of(best["params"])}
+    """The arm's id's entry (:func:`arm_entry`) with the best trial's values."""
+    return {**arm_entry(arm, tuning), **overrides_of(best["params"])}
 
 
 def markdown(results: dict[str, list[dict[str, Any]]], tuning: dict[str, Any]) -> str:
@@ -308,8 +312,7 @@ def markdown(results: dict[str, list[dict[str, Any]]], tuning: dict[str, Any]) -
     for arm, trials in results.items():
         lines += [f"## {arm}", ""]
         if arm in arms:
-            _, outside = entry_point(zoo_entry(tuning["algo"], arms[arm]["env"], tuning["conf_file"])[0],
-                                     tuning["search"])
+            _, outside = entry_point(arm_entry(arms[arm], tuning), tuning["search"])
             if outside:
                 lines += [f"No trial ran the entry's values, for the search cannot draw them: "
                           f"{'; '.join(outside)}.", ""]

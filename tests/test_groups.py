@@ -171,8 +171,10 @@ def test_a_group_resumes_after_ctrl_c_and_after_kill_9(tmp_path):
     (["--seeds", "5-2"], "--seeds takes non-negative integers and ranges FIRST-LAST with FIRST <= LAST"),
     (["--seeds", "two"], "--seeds takes non-negative integers"),
     (["--seeds", "0", "1", "--backend", "sb3"], "--seeds asks for seeds trained in one process, which only "
-                                                "td3 on sbx, ddpg on sbx, sac on sbx can do, not td3 on sb3"),
-    (["--seeds", "0", "1", "--algo", "tqc", "--backend", "sbx"], "can do, not tqc on sbx: use --backend sbx"),
+                                                "td3 on sbx, ddpg on sbx, sac on sbx can do, not td3 on sb3: "
+                                                'use backend sbx (pip install "sb3_vic[sbx]"), or drop --seeds'),
+    (["--seeds", "0", "1", "--algo", "tqc", "--backend", "sbx"],
+     "can do, not tqc on sbx: use ddpg or sac or td3, or drop --seeds"),
     (["--seeds", "0-9", "--hyperparams", "buffer_size:100000000000"], "a group of 10 seeds needs about"),
 ])
 def test_bad_seed_groups_are_one_line_errors(tmp_path, args, message):
