@@ -1,9 +1,15 @@
 import os
 import signal
+import tempfile
 
 # Ray on the loopback only, in every test: without it Ray addresses its own nodes by this machine's
 # network IP (ray._private.services.get_node_ip_address), and a cluster bound to 127.0.0.1 is unreachable.
 os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
+# JAX's persistent compilation cache, shared by the suite's processes (its workers and the CLIs its tests start):
+# each SBX process otherwise compiles the same update and actor again, about 15 s of a 50 s grouped CLI test here.
+os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", os.path.join(tempfile.gettempdir(), "sb3_vic-tests-jax-cache"))
+os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS", "0")
+os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_ENTRY_SIZE_BYTES", "0")
 
 import numpy as np
 import pytest
