@@ -15,12 +15,13 @@ from __future__ import annotations
 
 import argparse
 import csv
+import math
 from pathlib import Path
 
 import numpy as np
 
 from sb3_vic.report import load_trials
-from sb3_vic.runs import evaluation_metrics
+from sb3_vic.runs import first_solved_step
 
 
 def first_solved(run_dir: Path) -> tuple[int | None, float | None, int]:
@@ -29,11 +30,11 @@ def first_solved(run_dir: Path) -> tuple[int | None, float | None, int]:
     trained = [(int(float(r["time/total_timesteps"])), float(r["time/time_elapsed"])) for r in rows
                if r.get("time/total_timesteps") and r.get("time/time_elapsed")]
     last = trained[-1][0] if trained else 0
-    for step, metrics in evaluation_metrics(run_dir):
-        if metrics["solved"] >= 1.0:
-            seconds = next((s for n, s in trained if n >= step), trained[-1][1] if trained else None)
-            return int(step), seconds, last
-    return None, None, last
+    step = first_solved_step(run_dir)
+    if step is None or math.isinf(step):
+        return None, None, last
+    seconds = next((s for n, s in trained if n >= step), trained[-1][1] if trained else None)
+    return int(step), seconds, last
 
 
 def main() -> None:

@@ -11,10 +11,12 @@ and writes to ``SWEEP_DIR/report/``:
 - ``report.md`` and ``stats.json``: per arm, the number of trials, the mean and IQM of the final
   scores with 95 % CIs, the fraction that solved the task (final score >= ``solved_threshold`` of
   the sweep config, or ``--solved``), the fraction of final measurement episodes meeting the
-  robot's ``solved_criteria``, and how much the mean learning curve still rises at its end
-  (:func:`late_rise`: has the budget reached the plateau?); the median across trials of each
-  robot metric of those episodes (``result.json``'s ``final_metrics``, recorded by the sweep; "–"
-  where no trial has a value, e.g. a landing ratio when no trial landed, never NaN); for each pair
+  robot's ``solved_criteria``, how much the mean learning curve still rises at its end
+  (:func:`late_rise`: has the budget reached the plateau?), how many trials ever had a periodic
+  evaluation meeting those criteria and the median step of the first (how fast an arm learns); the
+  median across trials of each robot metric of those episodes (``result.json``'s ``final_metrics``,
+  recorded by the sweep; "–" where no trial has a value, e.g. a landing ratio when no trial landed,
+  never NaN); for each pair
   of arms the probability that a trial of one scores higher than a trial of the other, with its
   95 % CI; and, where trials recorded it, each arm under the robot's robustness conditions
   (``result.json``'s ``robustness``: the fraction of final episodes solved and the median return);
@@ -45,6 +47,7 @@ import numpy as np
 import yaml
 
 from sb3_vic.plots import plt  # pyplot, imported after plots selects the offscreen backend
+from sb3_vic.runs import first_solved_step
 
 RESAMPLES = 2000  # for the CIs of means, IQMs and learning curves
 #: for the probabilities of improvement and the profiles' bands, whose statistic rliable recomputes in
@@ -148,7 +151,8 @@ def late_rise(curves: np.ndarray, window: int = PLATEAU_WINDOW) -> tuple[float |
 
 
 def load_trials(sweep_dir: Path) -> dict[str, list[dict]]:
-    """Finished trials by arm, each with its evaluation ``timesteps``, ``curve`` (mean score) and ``final``."""
+    """Finished trials by arm, each with its evaluation ``timesteps``, ``curve`` (mean score), ``final`` and
+    ``first_solved`` (:func:`sb3_vic.runs.first_solved_step`)."""
     arms: dict[str, list[dict]] = defaultdict(list)
     for result_file in sorted((sweep_dir / "trials").glob("*/result.json")):
         record = json.loads(result_file.read_text())
@@ -158,7 +162,7 @@ def load_trials(sweep_dir: Path) -> dict[str, list[dict]]:
         data = np.load(evaluations)
         curve = data["results"].mean(axis=1)
         arms[record["arm"]].append({**record, "timesteps": data["timesteps"], "curve": curve,
-                                    "final": float(curve[-1])})
+                                    "final": float(curve[-1]), "first_solved": first_solved_step(evaluations.parent)})
     return dict(arms)
 
 
@@ -196,23 +200,45 @@ def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
         rows.append({"arm": arm, "n": len(trials), "mean": means[arm], "mean_ci": mean_cis[arm], "iqm": iqms[arm],
                      "iqm_ci": iqm_cis[arm], "solved": float(np.mean(finals[arm] >= solved)),
                      "criteria_solved": float(np.mean(measured)) if len(measured) == len(trials) else None,
-                     "late_rise": rise, "late_rise_fraction": rise_fraction, "metrics": medians})
+                     "late_rise": rise, "late_rise_fraction": rise_fraction,
+                     **first_solved_summary(trials), "metrics": medians})
     return rows
+
+
+def first_solved_summary(trials: list[dict]) -> dict[str, Any]:
+    """How many of an arm's trials ever had an evaluation that met the robot's solved criteria, and the median
+    step of the first (a trial that never did counts as never: the median is None unless most did); both None
+    where a trial recorded no evaluation metrics."""
+    steps = [t["first_solved"] for t in trials]
+    if any(step is None for step in steps):
+        return {"first_solved_trials": None, "first_solved_median": None}
+    median = float(np.median(steps))
+    return {"first_solved_trials": int(np.isfinite(steps).sum()),
+            "first_solved_median": median if np.isfinite(median) else None}
+
+
+def first_solved_cell(row: dict) -> str:
+    """``3/5 · 120k``; ``1/5 · never`` where most trials never solved; ``–`` where a trial recorded no metrics."""
+    if row["first_solved_trials"] is None:
+        return "–"
+    median = row["first_solved_median"]
+    return f"{row['first_solved_trials']}/{row['n']} · " + ("never" if median is None else f"{median / 1000:g}k")
 
 
 def markdown(rows: list[dict], solved: float, improvements: list[dict]) -> str:
     """The report's tables: scores, robot metrics (if any trial recorded them) and improvement probabilities."""
     lines = [f"| arm | trials | mean final score [95% CI] | IQM [95% CI] | solved (score >= {solved:g}) "
              "| final episodes meeting the robot's solved criteria "
-             f"| late rise of the mean curve (last {PLATEAU_WINDOW} evaluations against the {PLATEAU_WINDOW} before) |",
-             "|---|---|---|---|---|---|---|"]
+             f"| late rise of the mean curve (last {PLATEAU_WINDOW} evaluations against the {PLATEAU_WINDOW} before) "
+             "| trials whose evaluations ever met the criteria · median step of the first |",
+             "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         criteria = "–" if r["criteria_solved"] is None else f"{r['criteria_solved']:.0%}"
         rise = "–" if r["late_rise"] is None else f"{r['late_rise']:+.1f}" + (
             "" if r["late_rise_fraction"] is None else f" ({r['late_rise_fraction']:+.1%})")
         lines.append(f"| {r['arm']} | {r['n']} | {r['mean']:.1f} [{r['mean_ci'][0]:.1f}, {r['mean_ci'][1]:.1f}] | "
                      f"{r['iqm']:.1f} [{r['iqm_ci'][0]:.1f}, {r['iqm_ci'][1]:.1f}] | {r['solved']:.0%} | {criteria} "
-                     f"| {rise} |")
+                     f"| {rise} | {first_solved_cell(r)} |")
     tables = ["\n".join(lines)]
     names = list(rows[0]["metrics"]) if rows else []
     if names:

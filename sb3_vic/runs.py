@@ -9,6 +9,7 @@ written first and exclusively: it claims the folder), the TensorBoard events, ``
 from __future__ import annotations
 
 import csv
+import math
 import os
 import shutil
 from pathlib import Path
@@ -159,3 +160,12 @@ def evaluation_metrics(run_dir: Path) -> list[tuple[int, dict[str, float]]]:
     return [(int(step), {key.removeprefix("eval_metrics/"): float(value) if value else float("nan")
                          for key, value in row.items() if key.startswith("eval_metrics/")})
             for step, row in zip(steps, rows)]
+
+
+def first_solved_step(run_dir: Path) -> float | None:
+    """The env step of a run's first periodic evaluation whose episode met the robot's solved criteria
+    (``eval_metrics/solved``); ``math.inf`` if none did, None if the run recorded no evaluation metrics."""
+    evaluations = evaluation_metrics(run_dir) if (run_dir / "progress.csv").exists() else []
+    if not evaluations:
+        return None
+    return next((float(step) for step, metrics in evaluations if metrics["solved"] >= 1.0), math.inf)

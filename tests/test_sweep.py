@@ -305,6 +305,25 @@ def test_report_takes_the_median_of_each_robot_metric_and_never_prints_nan(tmp_p
     assert "| hops | 1.1 |" in text and "| stands | – |" in text and "nan" not in text.lower()
 
 
+def test_report_counts_the_trials_that_ever_solved_and_the_median_step_of_their_first_solve(tmp_path):
+    """How fast an arm learns: the first evaluation meeting the robot's criteria (``eval_metrics/solved`` in
+    progress.csv); a trial that never solved counts as never, and an arm without metrics reads "–"."""
+    root = fixture_sweep(tmp_path, {"fast": [1.0, 2.0, 3.0], "slow": [1.0, 2.0, 3.0], "old": [1.0]})
+    solved = {"fast": [[0, 1, 1], [0, 0, 1], [0, 0, 0]], "slow": [[0, 0, 1], [0, 0, 0], [0, 0, 0]]}
+    for arm, trials in solved.items():
+        for seed, flags in enumerate(trials):
+            rows = "".join(f"{step},{flag}\n" for step, flag in zip([100, 200, 300], flags))
+            (root / "trials" / f"{arm}__seed={seed}" / "attempt_1" / "progress.csv").write_text(
+                "time/total_timesteps,eval_metrics/solved\n" + rows)
+    out = report(root)
+    rows = {r["arm"]: r for r in json.loads((out / "stats.json").read_text())["arms"]}
+    assert (rows["fast"]["first_solved_trials"], rows["fast"]["first_solved_median"]) == (2, 300.0)
+    assert (rows["slow"]["first_solved_trials"], rows["slow"]["first_solved_median"]) == (1, None)
+    assert (rows["old"]["first_solved_trials"], rows["old"]["first_solved_median"]) == (None, None)
+    text = (out / "report.md").read_text()
+    assert "| 2/3 · 0.3k |" in text and "| 1/3 · never |" in text and text.count("| – |") >= 1
+
+
 def test_report_refuses_trials_of_one_arm_evaluated_at_different_steps(tmp_path):
     """Their learning curves would be averaged at the wrong steps (e.g. after a change of eval_freq)."""
     root = fixture_sweep(tmp_path, {"a": [1.0, 2.0]})
