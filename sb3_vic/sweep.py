@@ -35,7 +35,9 @@ a ``result.json`` (with the node it ran on, its final metrics and its robustness
 ``final_episode.npz`` (:func:`run_trial`): running the sweep again skips
 it (resume) and never overwrites it, and refuses to go on if it finished with another config than
 the one now asked for (a kwarg the package added since counts as unchanged at its constructor
-default). Ctrl-C cancels the running trials and keeps every finished one.
+default). Ctrl-C cancels the running trials and keeps every finished one; ``kill -USR1 <pid>`` lets
+the running trials finish and starts no more (for a session or an allocation about to end). Trials
+are handed to Ray as the cluster's CPUs free up, in the order listed.
 """
 
 from __future__ import annotations
@@ -378,7 +380,8 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     pending = [t for t in trials if t not in finished]
     (out / "trials").mkdir(parents=True, exist_ok=True)
     atomic_write_text(out / "sweep.yml", yaml.safe_dump(sweep, sort_keys=False))
-    counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0, "running": 0}
+    counts = {"total": len(trials), "skipped": len(trials) - len(pending), "done": 0, "failed": 0,
+              "not_started": 0}
     if not pending:
         return counts
     # a process whose worker or node dies is re-run by Ray itself (max_retries), one that raises by the loop below
@@ -395,33 +398,46 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
         return 1 + sum(1 for _ in folder.glob("attempt_*")) if folder.exists() else 1
 
     running: dict[Any, tuple[list[Trial], list[int], int]] = {}  # a process: its trials, their attempts, its tries
+    queue = processes(pending, int(sweep.get("seeds_per_process", 1)))  # the processes not yet started
     console = Console()
     # Ctrl-C sets a flag that the loop reads: as a KeyboardInterrupt it was swallowed when it came during ray.init
-    interrupted = threading.Event()
+    interrupted, draining = threading.Event(), threading.Event()
     on_main_thread = threading.current_thread() is threading.main_thread()
-    previous = signal.getsignal(signal.SIGINT)
+    previous = {signum: signal.getsignal(signum) for signum in (signal.SIGINT, signal.SIGUSR1)}
 
-    def on_sigint(signum: int, frame: Any) -> None:
-        interrupted.set()
+    def on_signal(signum: int, frame: Any) -> None:
+        (interrupted if signum == signal.SIGINT else draining).set()
+
+    def own_signals() -> None:
+        for signum in previous:
+            signal.signal(signum, on_signal)
 
     if on_main_thread:
-        signal.signal(signal.SIGINT, on_sigint)
+        own_signals()
+        print(f"sb3_vic.sweep: Ctrl-C stops now, keeping the finished trials; kill -USR1 {os.getpid()} lets the "
+              "running trials finish and starts no more", file=sys.stderr)
 
     def stop_if_interrupted() -> None:
         if interrupted.is_set():
             raise KeyboardInterrupt
 
+    def slots() -> int:
+        """How many processes the cluster's CPUs run at once now (nodes may join or leave): at least one."""
+        return max(int(ray.cluster_resources().get("CPU", 0) // cpus_per_trial), 1)
+
     try:  # from Ray's start on, Ctrl-C says what was kept
         start_ray(address, local_cpus)
         if on_main_thread:  # in case Ray's start set a handler of its own
-            signal.signal(signal.SIGINT, on_sigint)
+            own_signals()
         stop_if_interrupted()
-        for unit in processes(pending, int(sweep.get("seeds_per_process", 1))):
-            attempts = [first_attempt(trial) for trial in unit]
-            running[submit(unit, attempts)] = (unit, attempts, 0)
-        with Live(_progress(counts, running), refresh_per_second=2, transient=False, console=console) as live:
-            while running:
+        with Live(_progress(counts, running, draining.is_set()), refresh_per_second=2, transient=False,
+                  console=console) as live:
+            while running or (queue and not draining.is_set()):
                 stop_if_interrupted()
+                while queue and not draining.is_set() and len(running) < slots():  # started in the order listed
+                    unit = queue.pop(0)
+                    attempts = [first_attempt(trial) for trial in unit]
+                    running[submit(unit, attempts)] = (unit, attempts, 0)
                 ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
                 for ref in ready:
                     unit, attempts, tries = running.pop(ref)
@@ -433,15 +449,16 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
                     counts["done"] += sum(record["status"] == "done" for record in records)
                     failed = [(t, a, r) for t, a, r in zip(unit, attempts, records) if r["status"] != "done"]
                     failures += [record for _, _, record in failed]
-                    if failed and tries < retries:  # the failed trials of a group run again as a group
+                    if failed and tries < retries and not draining.is_set():  # a group's failed trials: again as one
                         again = [t for t, _, _ in failed]
                         running[submit(again, [a + 1 for _, a, _ in failed])] = (again, [a + 1 for _, a, _ in failed],
                                                                                   tries + 1)
                     else:
                         counts["failed"] += len(failed)
-                live.update(_progress(counts, running))
+                live.update(_progress(counts, running, draining.is_set()))
         if not console.is_terminal:  # rich leaves the table's last line open when it does not refresh in place
             console.line()
+        counts["not_started"] = sum(len(unit) for unit in queue)
     except KeyboardInterrupt:
         for ref in running:
             ray.cancel(ref, force=True)
@@ -450,7 +467,8 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
         raise
     finally:
         if on_main_thread:
-            signal.signal(signal.SIGINT, signal.default_int_handler if previous is None else previous)
+            for signum, handler in previous.items():
+                signal.signal(signum, signal.default_int_handler if handler is None else handler)
         if failures:
             with open(out / "failures.jsonl", "a") as log:
                 for record in failures:
@@ -469,9 +487,9 @@ def processes(trials: list[Trial], per_process: int) -> list[list[Trial]]:
     return sorted(units, key=lambda unit: trials.index(unit[0]))
 
 
-def _progress(counts: dict[str, int], running: dict[Any, tuple[list[Trial], list[int], int]]) -> Table:
-    table = Table(title="sweep")
-    for column in ("total", "skipped (finished before)", "done", "running or queued", "failed"):
+def _progress(counts: dict[str, int], running: dict[Any, tuple[list[Trial], list[int], int]], draining: bool) -> Table:
+    table = Table(title="sweep: finishing the running trials, starting no more" if draining else "sweep")
+    for column in ("total", "skipped (finished before)", "done", "running", "failed"):
         table.add_column(column, justify="right")
     table.add_row(str(counts["total"]), str(counts["skipped"]), str(counts["done"]),
                   str(sum(len(unit) for unit, _, _ in running.values())),
@@ -495,6 +513,10 @@ def main(argv: list[str] | None = None) -> None:
     except ConfigError as error:
         sys.exit(f"sb3_vic.sweep: error: {error}")
     except KeyboardInterrupt:
+        sys.exit(130)
+    if counts["not_started"]:  # SIGUSR1: the running trials finished, the rest never started
+        print(f"stopped on request: {counts['done']} trials done, {counts['failed']} failed, {counts['not_started']} "
+              "not started; run the same command again to run them", file=sys.stderr)
         sys.exit(130)
     print(f"{counts['done']} trials done, {counts['skipped']} skipped (finished before), {counts['failed']} failed "
           f"(see {Path(sweep['out']) / 'failures.jsonl'})" if counts["failed"] else

@@ -185,6 +185,27 @@ def test_the_sweep_command_line_takes_out_and_workers_and_exits_1_on_a_failed_tr
     assert failure is None or "kp" in failure["error"]
 
 
+def test_sigusr1_lets_the_running_trial_finish_and_starts_no_more(tmp_path):
+    """For a session or an allocation about to end: the trial running when SIGUSR1 comes finishes and is kept,
+    the ones after it never start."""
+    config = tmp_path / "sweep.yml"
+    config.write_text(SWEEP.format(out=tmp_path / "out", kp="[5.0, 10.0, 20.0]"))
+    proc = sweep_cli(config, "--max-workers", "1")
+    trials = tmp_path / "out" / "trials"
+    while len(list(trials.glob("*/result.json"))) < 1:  # the first has finished, so the second has started
+        assert proc.poll() is None, proc.stderr.read()
+        subprocess.run(["sleep", "0.1"])
+    subprocess.run(["sleep", "1"])
+    proc.send_signal(signal.SIGUSR1)
+    _, err = proc.communicate()
+    assert proc.returncode == 130, err
+    assert f"kill -USR1 {proc.pid} lets the running trials finish" in err
+    assert err.strip().splitlines()[-1] == ("stopped on request: 2 trials done, 0 failed, 1 not started; run the "
+                                            "same command again to run them")
+    finished = sorted(path.parent.name for path in trials.glob("*/result.json"))
+    assert [name.split("kp=")[1].split("__")[0] for name in finished] == ["10.0", "5.0"]
+
+
 def test_ctrl_c_stops_the_sweep_and_says_how_to_resume(tmp_path):
     config = tmp_path / "sweep.yml"
     config.write_text(SWEEP.format(out=tmp_path / "out", kp="[5.0]").replace("n_timesteps: 300",

@@ -52,7 +52,7 @@ def test_a_sweep_on_two_nodes_resumes_and_reports(cluster, tmp_path):
         assert (run / "final_model.zip").is_file() and (run / "evaluations.npz").is_file()
         assert 0.0 <= record["final_metrics"]["solved"] <= 1.0
     assert run_sweep(sweep, address=head.address) == {"total": 2, "skipped": 2, "done": 0, "failed": 0,
-                                                      "running": 0}
+                                                      "not_started": 0}
     grown = {**sweep, "seeds": [0, 1, 2]}
     assert run_sweep(grown, address=head.address)["done"] == 1
     out = report(tmp_path / "sweep")

@@ -222,7 +222,7 @@ def test_a_sweep_trains_an_arms_seeds_in_groups_and_resumes_and_reports_them_as_
     from sb3_vic.sweep import expand, processes, run_sweep
 
     sweep = group_sweep(tmp_path, {"kp": 5.0}, [0, 1, 2])
-    assert run_sweep(sweep, max_workers=2) == {"total": 3, "skipped": 0, "done": 3, "failed": 0, "running": 0}
+    assert run_sweep(sweep, max_workers=2) == {"total": 3, "skipped": 0, "done": 3, "failed": 0, "not_started": 0}
     trials = sorted((tmp_path / "sweep" / "trials").iterdir())
     results = [json.loads((trial / "result.json").read_text()) for trial in trials]
     assert [r["seed"] for r in results] == [0, 1, 2]

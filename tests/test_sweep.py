@@ -99,7 +99,7 @@ def test_the_sweeps_backend_reaches_every_trial():
 def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
     sweep = sweep_config(tmp_path, [3.0, 5.0])
     counts = run_sweep(sweep, max_workers=2)
-    assert counts == {"total": 2, "skipped": 0, "done": 2, "failed": 0, "running": 0}
+    assert counts == {"total": 2, "skipped": 0, "done": 2, "failed": 0, "not_started": 0}
     results = sorted((tmp_path / "sweep" / "trials").glob("*/result.json"))
     assert len(results) == 2
     before = [r.read_text() for r in results]
@@ -132,7 +132,7 @@ def test_resume_with_another_config_is_refused_and_changes_nothing(tmp_path):
         run_sweep(longer, max_workers=1)
     assert {p: p.read_bytes() for p in (tmp_path / "sweep").rglob("*") if p.is_file()} == before
     grown = {**sweep, "seeds": [0, 1]}  # more seeds of the same config: the finished one is kept
-    assert run_sweep(grown, max_workers=1) == {"total": 2, "skipped": 1, "done": 1, "failed": 0, "running": 0}
+    assert run_sweep(grown, max_workers=1) == {"total": 2, "skipped": 1, "done": 1, "failed": 0, "not_started": 0}
 
 
 def test_a_resumed_trial_must_match_the_env_it_ran_with(tmp_path):
