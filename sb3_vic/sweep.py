@@ -438,6 +438,8 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
                     unit = queue.pop(0)
                     attempts = [first_attempt(trial) for trial in unit]
                     running[submit(unit, attempts)] = (unit, attempts, 0)
+                if not running:  # SIGUSR1 came before anything started
+                    continue
                 ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
                 for ref in ready:
                     unit, attempts, tries = running.pop(ref)
