@@ -314,12 +314,30 @@ class SyncFromGroup(BaseCallback):
         return True
 
 
-def learn_in_lockstep(members: list[Member]) -> None:
+class LockstepSignal:
+    """SIGINT or SIGTERM held until every seed of a group has taken the same env steps, then handed to each
+    seed's :class:`~sb3_vic.training.StopOnSignal`: the seeds stop, and checkpoint, at the same step (a signal
+    that came between two seeds' steps stopped one a step before the other)."""
+
+    def __init__(self, stops: list[Any]) -> None:
+        self.stops, self.signum = stops, None
+
+    def handle(self, signum: int, frame: Any) -> None:
+        self.signum = signum
+
+    def release(self) -> None:
+        if self.signum is not None:
+            for stop in self.stops:
+                stop.handle(self.signum, None)
+
+
+def learn_in_lockstep(members: list[Member], between_steps: Callable[[], None] = lambda: None) -> None:
     """SB3's ``OffPolicyAlgorithm.learn`` loop for every member at once, one env step of all at a time.
 
     Each member runs ``collect_rollouts`` one step at a time (its ``predict`` answers the first call
     with the group's batched action), trains when its rollout of ``train_freq`` steps is complete and
-    it has passed ``learning_starts``, and stops when its callback says so or it reaches its total."""
+    it has passed ``learning_starts``, and stops when its callback says so or it reaches its total.
+    ``between_steps`` runs before each step of all members (:meth:`LockstepSignal.release`)."""
     for member in members:
         check_lockstep(member.model)
     group = Group([member.model for member in members])
@@ -332,6 +350,7 @@ def learn_in_lockstep(members: list[Member]) -> None:
     one_step = TrainFreq(1, TrainFrequencyUnit.STEP)
     try:
         while any(member.running for member in members):
+            between_steps()
             acting = np.array([m.running and m.model.num_timesteps >= m.model.learning_starts for m in members])
             actions = group.actions(acting) if acting.any() else None
             batches: list[Any] = [None] * len(members)
@@ -473,6 +492,7 @@ def train_group(members: list[tuple[dict[str, Any], Path]], options: Any, resume
                                                      reset_num_timesteps=not run.resumed)
             opened.append(run)
             lockstep.append(Member(run.model, callback, total, [np.random.get_state()]))
-        with stopping_on_signals([run.stop for run in opened]):
-            learn_in_lockstep(lockstep)
+        held = LockstepSignal([run.stop for run in opened])
+        with stopping_on_signals([held]):
+            learn_in_lockstep(lockstep, held.release)
         return all([run.finish() for run in opened])

@@ -303,8 +303,9 @@ class OpenRun:
 
 
 @contextmanager
-def stopping_on_signals(stops: list[StopOnSignal]) -> Iterator[None]:
-    """SIGINT and SIGTERM set every ``stops``' signal (each run then ends at its next env step); the
+def stopping_on_signals(stops: list[Any]) -> Iterator[None]:
+    """SIGINT and SIGTERM go to every ``stops``' ``handle(signum, frame)`` (a :class:`StopOnSignal` then ends
+    its run at the next env step; a group holds the signal first, :class:`sb3_vic.groups.LockstepSignal`); the
     handlers before are restored after. Only the main thread may set handlers: elsewhere, nothing is set."""
     def handle(signum: int, frame: Any) -> None:
         for stop in stops:

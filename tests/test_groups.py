@@ -17,7 +17,7 @@ from test_robustness import wait_until
 from sb3_vic import groups
 from sb3_vic.config import ConfigError
 from sb3_vic.runs import checkpoints, read_run_config
-from sb3_vic.training import TrainOptions, new_model, run_config, train
+from sb3_vic.training import StopOnSignal, TrainOptions, new_model, run_config, train
 
 sbx = pytest.importorskip("sbx")
 
@@ -164,6 +164,19 @@ def test_a_group_resumes_after_ctrl_c_and_after_kill_9(tmp_path):
     for run in runs:
         assert sbx.TD3.load(run / "final_model.zip").num_timesteps == 900
         assert np.load(run / "evaluations.npz")["timesteps"].tolist() == [300, 600, 900]  # none lost, none twice
+
+
+def test_a_signal_reaches_the_seeds_of_a_group_only_between_two_lockstep_steps():
+    """A signal that came while seed 0 had stepped and seed 1 not yet stopped them a step apart (304 and 303 in
+    the test above, under load); held until the next lockstep step, it stops every seed at the same one."""
+    stops = [StopOnSignal(), StopOnSignal()]
+    held = groups.LockstepSignal(stops)
+    held.release()
+    assert [stop.signal for stop in stops] == [None, None]
+    held.handle(signal.SIGINT, None)
+    assert [stop.signal for stop in stops] == [None, None]  # mid-step: no seed sees it yet
+    held.release()
+    assert [stop.signal for stop in stops] == [signal.SIGINT, signal.SIGINT]
 
 
 @pytest.mark.parametrize("args, message", [
