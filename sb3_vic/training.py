@@ -349,8 +349,9 @@ def open_run(config: dict[str, Any], run_dir: Path, options: TrainOptions, resum
         runs.claim(run_dir, config)  # only once the model builds: no empty run folders
     segment = len(list(run_dir.glob("progress*.csv")))
     csv_name = "progress.csv" if segment == 0 else f"progress_{segment + 1}.csv"  # earlier segments are kept
-    model.set_logger(Logger(str(run_dir), [CSVOutputFormat(str(run_dir / csv_name)),
-                                           TensorBoardOutputFormat(str(run_dir))]))
+    logger = Logger(str(run_dir), [CSVOutputFormat(str(run_dir / csv_name)), TensorBoardOutputFormat(str(run_dir))])
+    stack.callback(logger.close)  # its files, which a sweep's long-lived Ray worker would otherwise keep open
+    model.set_logger(logger)
 
     stop = StopOnSignal()
     callbacks: list[BaseCallback] = [ImpedanceLoggerCallback(), stop]

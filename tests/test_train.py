@@ -85,6 +85,17 @@ def test_train_refuses_a_folder_that_holds_a_run_and_leaves_it_as_it_was(tmp_pat
     assert (tmp_path / "config.yml").read_text() == "a run's config\n"
 
 
+def test_a_run_leaves_none_of_its_files_open(tmp_path):
+    """A sweep's Ray worker trains trial after trial in one process: each run closes its progress.csv and
+    TensorBoard events (it kept them open until the process ended)."""
+    config = run_config("td3", "sb3_vic/Hopper-VariableGain-v0", seed=0, env_kwargs={"episode_duration": 0.2},
+                        overrides={"n_timesteps": 200, "learning_starts": 100, "batch_size": 32})
+    train(config, tmp_path / "run", TrainOptions(eval_freq=100, eval_episodes=1, progress_bar=False))
+    fds = Path("/proc/self/fd")
+    open_files = [str(fd.readlink()) for fd in fds.iterdir() if fd.is_symlink()]
+    assert [path for path in open_files if str(tmp_path) in path] == []
+
+
 def test_fast_implementations_are_the_default_unless_the_config_chooses():
     fast = with_fast_implementations({"policy": "MlpPolicy", "policy_kwargs": {"net_arch": [64]}})
     assert fast == {"policy": MlpPolicy, "policy_kwargs": {"net_arch": [64], "optimizer_kwargs": {"foreach": True}}}
