@@ -46,6 +46,10 @@
 # 1358; 1412) and 50 N/m (1240, 1191; 1216). Its seeds 0 and 1 are that sweep's trials, copied; seeds 2-4 run here,
 # after the Cartesian variable gain's seeds and before the seeds 5-9 extension. Measured the same day: a group of 2
 # seeds takes 55 minutes beside another group of 2 (the kx choice's groups 2 and 3: 3,317 s and 3,283 s).
+# Read on 2026-12-20 by the rule above, at 5 seeds (provisional; docs/REPRODUCTION.md, "Task space under table-height
+# uncertainty"): variable gain, Cartesian "better" (P(Cartesian > joint) = 0.96 [0.76, 1.00]) but not "faster" (median
+# first solve 110k against 120k, but 4 of 5 seeds ever solved against 5 of 5); fixed gain, "no difference shown"
+# (0.52 [0.12, 0.88]) and not faster (230k against 130k).
 out: sweeps/results/arm_study_height
 algo: sac
 backend: sbx
