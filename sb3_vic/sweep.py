@@ -403,7 +403,8 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     # Ctrl-C sets a flag that the loop reads: as a KeyboardInterrupt it was swallowed when it came during ray.init
     interrupted, draining = threading.Event(), threading.Event()
     on_main_thread = threading.current_thread() is threading.main_thread()
-    previous = {signum: signal.getsignal(signum) for signum in (signal.SIGINT, signal.SIGUSR1)}
+    drain = getattr(signal, "SIGUSR1", None)  # POSIX only
+    previous = {signum: signal.getsignal(signum) for signum in (signal.SIGINT, drain) if signum is not None}
 
     def on_signal(signum: int, frame: Any) -> None:
         (interrupted if signum == signal.SIGINT else draining).set()
@@ -414,8 +415,9 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
 
     if on_main_thread:
         own_signals()
-        print(f"sb3_vic.sweep: Ctrl-C stops now, keeping the finished trials; kill -USR1 {os.getpid()} lets the "
-              "running trials finish and starts no more", file=sys.stderr)
+        print("sb3_vic.sweep: Ctrl-C stops now, keeping the finished trials" + (
+            f"; kill -USR1 {os.getpid()} lets the running trials finish and starts no more" if drain else ""),
+            file=sys.stderr)
 
     def stop_if_interrupted() -> None:
         if interrupted.is_set():
