@@ -321,7 +321,10 @@ def test_report_counts_the_trials_that_ever_solved_and_the_median_step_of_their_
     assert (rows["slow"]["first_solved_trials"], rows["slow"]["first_solved_median"]) == (1, None)
     assert (rows["old"]["first_solved_trials"], rows["old"]["first_solved_median"]) == (None, None)
     text = (out / "report.md").read_text()
-    assert "| 2/3 · 0.3k |" in text and "| 1/3 · never |" in text and text.count("| – |") >= 1
+    scores_table = text.split("\n\n")[1]  # the first table: one row per arm, the new column last
+    last_cells = {line.split("|")[1].strip(): line.rsplit("|", 2)[-2].strip()
+                  for line in scores_table.splitlines()[2:]}
+    assert last_cells == {"fast": "2/3 · 0.3k", "slow": "1/3 · never", "old": "–"}
 
 
 def test_report_refuses_trials_of_one_arm_evaluated_at_different_steps(tmp_path):
