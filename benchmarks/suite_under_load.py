@@ -36,8 +36,9 @@ def main() -> None:
     try:
         for run in range(1, args.runs + 1):
             start = time.perf_counter()
-            result = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider"], cwd=ROOT,
-                                    capture_output=True, text=True, env=os.environ)
+            both_tiers = ["-m", "not benchmark"]  # the default suite and the slow tier, as CI runs them
+            result = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *both_tiers],
+                                    cwd=ROOT, capture_output=True, text=True, env=os.environ)
             summary = (result.stdout.strip().splitlines() or ["(no output)"])[-1]
             failed = re.findall(r"^FAILED (\S+)", result.stdout, re.MULTILINE)
             rows.append(f"| {run} | {result.returncode} | {(time.perf_counter() - start) / 60:.1f} | {summary} | "

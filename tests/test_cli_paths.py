@@ -52,6 +52,7 @@ def test_n_envs_2_counts_env_steps_across_both_checkpoints_on_multiples_and_resu
     assert np.load(run / "evaluations.npz")["timesteps"].tolist() == [400, 800]  # 800 made again, not twice
 
 
+@pytest.mark.slow
 def test_sbx_trains_resumes_evaluates_and_export_refuses_it_in_one_line(tmp_path, capsys):
     pytest.importorskip("sbx")
     from sbx import SAC
@@ -171,6 +172,7 @@ def sweep_cli(config: Path, *flags: str) -> subprocess.Popen:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=default_sigint)
 
 
+@pytest.mark.slow
 def test_the_sweep_command_line_takes_out_and_workers_and_exits_1_on_a_failed_trial(tmp_path):
     config = tmp_path / "sweep.yml"
     config.write_text(SWEEP.format(out=tmp_path / "ignored", kp="[5.0, -1.0]"))  # kp -1 fails in the trial
@@ -185,6 +187,7 @@ def test_the_sweep_command_line_takes_out_and_workers_and_exits_1_on_a_failed_tr
     assert failure is None or "kp" in failure["error"]
 
 
+@pytest.mark.slow
 def test_sigusr1_lets_the_running_trial_finish_and_starts_no_more(tmp_path):
     """For a session or an allocation about to end: the trial running when SIGUSR1 comes finishes and is kept,
     the ones after it never start."""

@@ -41,6 +41,7 @@ def records(tmp_path):
     return [json.loads(p.read_text()) for p in sorted((tmp_path / "sweep" / "trials").glob("*/result.json"))]
 
 
+@pytest.mark.slow
 def test_a_sweep_on_two_nodes_resumes_and_reports(cluster, tmp_path):
     head, _ = cluster
     sweep = sweep_config(tmp_path, [0, 1])

@@ -131,6 +131,7 @@ RUNNABLE = [(page, line, language, code, reason) for page in pages()
             for line, language, code, reason in code_blocks(page) if reason is None or reason.startswith("file: ")]
 
 
+@pytest.mark.slow
 def test_the_blocks_run_at_a_tiny_budget_in_the_sites_order(tmp_path):
     """Each block that runs, as a user following the pages would, in one folder; a failure names its file and line."""
     for name in ("zoo_configs", "sweeps", "benchmarks"):

@@ -36,6 +36,7 @@ def max_difference(a, b) -> float:
                                                                                   jax.tree.leaves(b)))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algo", ["td3", "sac"])
 def test_one_group_update_equals_sbxs_own_update_for_each_seed(algo):
     """Three seeds' train states, batches and keys: the group's one vmapped update against each model's
@@ -76,6 +77,7 @@ def replay(run_dir):
         return pickle.load(file)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algo", ["td3", "sac"])
 def test_a_seed_in_a_group_follows_the_seed_trained_alone(tmp_path, algo):
     """Seed 1 of a group of seeds 0 and 1 against seed 1 alone: the same transitions (its own env, action
@@ -116,6 +118,7 @@ FLAGS = ["--env", ENV, "--no-progress", "--env-kwargs", "episode_duration:0.2",
          "--hyperparams", f"learning_starts:{LEARNING_STARTS}", "batch_size:64"]
 
 
+@pytest.mark.slow
 def test_grouped_seeds_each_write_a_complete_run_folder_that_evaluates(tmp_path):
     result = cli(*FLAGS, "--seeds", "4", "7", "-n", "400", "--eval-freq", "200", "--eval-episodes", "2",
                  "--checkpoint-freq", "200", "-f", str(tmp_path))
@@ -137,6 +140,7 @@ def test_grouped_seeds_each_write_a_complete_run_folder_that_evaluates(tmp_path)
     assert sbx.TD3.load(runs[0] / "final_model.zip").num_timesteps == 400
 
 
+@pytest.mark.slow
 def test_a_group_resumes_after_ctrl_c_and_after_kill_9(tmp_path):
     args = [sys.executable, "-m", "sb3_vic.train", *FLAGS, "--seeds", "0-1", "-n", "900", "--eval-freq", "300",
             "--eval-episodes", "1", "--checkpoint-freq", "300", "-f", str(tmp_path)]
@@ -229,6 +233,7 @@ def group_sweep(tmp_path, env_kwargs, seeds):
                       "hyperparams": {"learning_starts": LEARNING_STARTS, "batch_size": 32}}]}
 
 
+@pytest.mark.slow
 def test_a_sweep_trains_an_arms_seeds_in_groups_and_resumes_and_reports_them_as_any(tmp_path):
     pytest.importorskip("ray")
     from sb3_vic.report import report

@@ -7,7 +7,7 @@ the scale under its own weight presses with about 3 N (``resting_force``), 2 N s
 -20; the untrained policies score -43 to -50 (their lever stands off the scale).
 Each test is seeded: the same seed gives the same run, so a pass is not luck; the budgets are about 1.5x the
 step at which each one first crossed the threshold here (TD3 1500-2000 steps, SAC 2500-3000, SBX 1000-2000).
-Select them with ``pytest -k learns_to``.
+They are in the slow tier: select them with ``pytest -m slow -k learns_to``.
 """
 
 import gymnasium as gym
@@ -64,17 +64,20 @@ def learned_return(tmp_path, algo, backend, control, steps):
     return before, mean
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("control", ["Torque", "FixedGain", "VariableGain"])
 def test_td3_learns_to_press_the_scale_with_each_parametrisation(tmp_path, lever_ids, control):
     before, after = learned_return(tmp_path, "td3", "sb3", control, 3000)
     assert before < THRESHOLD < after
 
 
+@pytest.mark.slow
 def test_sac_learns_to_press_the_scale(tmp_path, lever_ids):
     before, after = learned_return(tmp_path, "sac", "sb3", "VariableGain", 4000)
     assert before < THRESHOLD < after
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algo", ["td3", "sac"])
 def test_sbx_learns_to_press_the_scale(tmp_path, lever_ids, algo):
     pytest.importorskip("sbx", reason="SBX is in the dev extras; CI installs it")

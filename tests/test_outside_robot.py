@@ -41,6 +41,7 @@ def user_folder(tmp_path):
     return tmp_path
 
 
+@pytest.mark.slow
 def test_an_outside_robot_trains_evaluates_exports_and_sweeps_through_the_clis(user_folder):
     trained = cli(user_folder, "train", "--env", ID, "-n", "300", "--no-progress", "--hyperparams",
                   "learning_starts:100", "batch_size:32")

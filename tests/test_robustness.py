@@ -222,6 +222,7 @@ def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normal
     assert len(tb_steps) == 2 and max(tb_steps[0]) <= steps < min(tb_steps[1])
 
 
+@pytest.mark.slow
 def test_a_killed_run_resumes_from_its_latest_periodic_checkpoint(tmp_path):
     """SIGKILL (as an OOM kill or a power cut) gives no chance to save: only the periodic checkpoint survives."""
     proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env",

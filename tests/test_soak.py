@@ -48,6 +48,7 @@ def soak(total_steps: int) -> float:
     return growth
 
 
+@pytest.mark.slow
 def test_forty_thousand_random_steps_across_all_ids_stay_within_the_memory_bound():
     assert soak(40_000) < RSS_GROWTH_LIMIT_MB
 

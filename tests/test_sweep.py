@@ -96,6 +96,7 @@ def test_the_sweeps_backend_reaches_every_trial():
         assert [trial_config(t, {**sweep, "backend": "sbx"})["backend"] for t in expand(sweep)] == ["sbx", "sbx"]
 
 
+@pytest.mark.slow
 def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
     sweep = sweep_config(tmp_path, [3.0, 5.0])
     counts = run_sweep(sweep, max_workers=2)
@@ -122,6 +123,7 @@ def test_tiny_sweep_completes_and_resume_skips_finished_trials(tmp_path):
     assert not list((tmp_path / "sweep" / "trials").glob("*/attempt_2"))
 
 
+@pytest.mark.slow
 def test_resume_with_another_config_is_refused_and_changes_nothing(tmp_path):
     """A trial's folder holds only its arm and seed: a changed budget must not reuse old results."""
     sweep = sweep_config(tmp_path, [5.0])
@@ -172,6 +174,7 @@ def test_the_committed_sweeps_still_match_their_configs(name):
         check_unchanged(folder / trial.name, trial_config(trial, sweep))
 
 
+@pytest.mark.slow
 def test_a_crashing_trial_is_recorded_retried_once_and_the_others_finish(tmp_path):
     counts = run_sweep(sweep_config(tmp_path, [-1.0, 5.0]), max_workers=2)
     assert counts["done"] == 1 and counts["failed"] == 1

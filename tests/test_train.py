@@ -209,6 +209,7 @@ def test_sbx_backend_trains_and_evaluates(tmp_path):
 
 @pytest.mark.parametrize("env_id, task, algo", [("sb3_vic/Hopper-VariableGain-v0", "Hopper", "td3"),
                                                 ("sb3_vic/KukaCircleHeight-FixedGain-v0", "KukaCircleHeight", "sac")])
+@pytest.mark.slow
 def test_algo_may_be_left_out_and_the_default_is_recorded_and_announced(tmp_path, env_id, task, algo):
     result = run_cli("--env", env_id, *SHORT, "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.2",
                      "-f", str(tmp_path))
@@ -257,6 +258,7 @@ def test_an_explicit_algo_overrides_the_default_and_resume_keeps_the_recorded_on
     assert DDPG.load(run / "final_model.zip").num_timesteps == 600
 
 
+@pytest.mark.slow
 def test_clis_start_quietly_without_the_pybullet_banner():
     for module in ("sb3_vic.train", "sb3_vic.evaluate", "sb3_vic.sweep", "sb3_vic.report", "sb3_vic.scripted"):
         result = subprocess.run([sys.executable, "-m", module, "--help"], capture_output=True, text=True, cwd=ROOT)

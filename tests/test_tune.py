@@ -59,6 +59,7 @@ def test_a_bad_search_is_refused_in_one_line_before_ray_starts(tmp_path, capsys,
     assert not (tmp_path / "out").exists()  # nothing started
 
 
+@pytest.mark.slow
 def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_and_refuses_a_changed_search(
         tmp_path, capsys):
     out = tmp_path / "out"
@@ -105,6 +106,7 @@ def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_a
         run_tuning(changed)
 
 
+@pytest.mark.slow
 def test_a_failed_trial_is_recorded_the_best_comes_from_the_others_and_an_arm_that_only_fails_is_an_error(
         tmp_path):
     """A net of -1 units cannot be built (torch refuses a negative size): Optuna's seeded search (seed 0) draws
@@ -130,6 +132,7 @@ def test_a_failed_trial_is_recorded_the_best_comes_from_the_others_and_an_arm_th
     assert "\n" not in str(stop.value)
 
 
+@pytest.mark.slow
 def test_a_trial_scored_on_two_seeds_trains_both_in_lockstep_and_reports_their_mean(tmp_path, monkeypatch):
     """Also: a conf_file's entry is where the search starts and what the tuned entry completes."""
     out, study = tmp_path / "out", REPO / "sweeps" / "paper" / "hopper_study_zoo.yml"
