@@ -156,7 +156,8 @@ class CartesianImpedancePolicy(ImpedancePolicy):
         low, high = (control.kx_low, control.kx_high) if self.variable else (np.ones(self.n), np.ones(self.n))
         for name, value in (("select", select), ("held_x", held_x), ("held_kx", held_kx),
                             ("x_low", control.x_low[control.axes]), ("x_high", control.x_high[control.axes]),
-                            ("x_center", control.x_nominal[control.axes]), ("target_span", control.target_span),
+                            ("x_center", getattr(control, "target_center", np.zeros(self.n))),  # the boxes' centre
+                            ("target_span", control.target_span),
                             ("kx", fixed_kx), ("kx_low", low), ("kx_high", high), ("damping", control.damping)):
             self.register_buffer(name, torch.as_tensor(value, **f64))
 

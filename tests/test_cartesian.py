@@ -9,7 +9,7 @@ import pytest
 
 import sb3_vic  # noqa: F401 (registers the ids)
 from sb3_vic.envs import HopperEnv, KukaCircleEnv
-from sb3_vic.envs.hopper import SEGMENT_LENGTH
+from sb3_vic.envs.hopper import SEGMENT_LENGTH, STRETCHED_HEIGHT
 from sb3_vic.envs.task_space import quaternion_of, rotation_vector
 from sb3_vic.wrappers import CartesianFixedGain, CartesianVariableGain, TrajectoryTrackingReward
 
@@ -132,6 +132,32 @@ def test_a_displaced_target_presses_with_k_times_the_displacement():
     env.close()
 
 
+def test_the_range_map_spans_the_task_workspace_and_ignores_target_span():
+    env = CartesianFixedGain(HopperEnv(randomize_ground=False), target_map="range", target_span=0.01)
+    low, high = (np.asarray(bound) for bound in HopperEnv.task_workspace)
+    np.testing.assert_allclose(env.task_targets(np.array([-1.0, -1.0])), low)
+    np.testing.assert_allclose(env.task_targets(np.array([1.0, 1.0])), high)
+    np.testing.assert_allclose(env.target_action(env.task_targets(np.array([0.3, -0.7]))), [0.3, -0.7])
+    env.close()
+
+
+@pytest.mark.parametrize("control", ["CartesianFixedGain", "CartesianVariableGain"])
+def test_the_hoppers_cartesian_ids_crouch_deep_and_push_off_into_the_air(control):
+    """The ids' default map reaches the joint ids' deep crouch: a crouch (the foot up at z -0.08 m) and a push to
+    the straight knee lifts the base clear of the ground. The first default, a box of +-5.5 cm around the nominal
+    foot point, crouched to a base height of 0.23 m only and did not leave the ground (benchmarks/hopper_push.py)."""
+    env = gym.make(f"sb3_vic/Hopper-{control}-v0", randomize_ground=False)
+    env.reset(seed=0)
+    crouch, push = np.zeros(env.action_space.shape), np.zeros(env.action_space.shape)
+    crouch[1], push[1] = 1.0, -1.0  # z up to the top of the workspace, then down to the straight knee
+    crouch[2:] = push[2:] = 1.0  # the variable gain at its stiffest
+    heights = [env.step(crouch)[4]["base_height"] for _ in range(40)]
+    assert heights[-1] < 0.15  # a deep crouch: the base under 15 cm over the ground (the old box: 23 cm)
+    apex = max(env.step(push)[4]["base_height"] for _ in range(60))
+    assert apex > STRETCHED_HEIGHT + 0.04  # in the air: the base 4 cm above the stretched leg's (the old box: -1 cm)
+    env.close()
+
+
 @pytest.mark.parametrize("form", ["plain", "operational"])
 def test_the_leg_through_the_straight_knee_stays_finite_and_within_its_limits(form):
     env = gym.make("sb3_vic/Hopper-CartesianVariableGain-v0", form=form)
@@ -204,8 +230,7 @@ def test_a_diverging_law_truncates_with_diverged_and_never_applies_nan():
     ({"kx": -5.0}, "kx must be finite and > 0"),
     ({"kx": 0.0}, "kx must be finite and > 0"),
     ({"form": "osc"}, "form must be one of 'plain', 'operational'"),
-    ({"target_map": "range"}, "'range' spans joint limits"),
-    ({"target_map": "polar"}, "target_map must be one of 'nominal', 'relative', 'incremental'"),
+    ({"target_map": "polar"}, "target_map must be one of 'range', 'nominal', 'relative', 'incremental'"),
     ({"target_map": "nominal", "target_span": 0.2}, "leaves HopperEnv's task_workspace"),
     ({"target_map": "relative", "target_span": None}, "needs target_span"),
     ({"axes": "hand"}, "axes must be one of 'foot'"),
@@ -249,7 +274,7 @@ def test_non_finite_task_commands_raise():
 
 @pytest.mark.parametrize(("env_id", "env_kwargs"), [
     ("KukaCircle-CartesianVariableGain-v0", {"decimation": 1, "target_map": "relative"}),
-    ("Hopper-CartesianFixedGain-v0", {"decimation": 1, "form": "operational"}),  # nominal map, action filter
+    ("Hopper-CartesianFixedGain-v0", {"decimation": 1, "form": "operational"}),  # range map, action filter
 ])
 def test_the_exported_command_through_the_stated_law_gives_the_envs_torques(tmp_path, env_id, env_kwargs):
     """The files output the task-space command the env ran (to 1e-5), and that command through the law as

@@ -38,9 +38,13 @@ HEIGHT_REWARDS = ("per_step", "new_max")
 #: every hopper parametrisation's default ``action_filter`` alpha (a time constant of about 6 env steps, 100 ms)
 ACTION_FILTER = 0.15
 IMPACT_SHAPES = ("excess", "above_limit", "over_passive")
-#: the Cartesian ids' targets: a box around the foot's nominal point (0, -0.264) m, reaching the straight knee
-#: (z -0.32 m) for push-off and 11 cm up for flight, +-12 cm fore and aft; the action filter as the joint ids'
-CARTESIAN_MAP = {"target_map": "nominal", "target_span": (0.12, 0.055), "action_filter": ACTION_FILTER}
+#: the Cartesian ids' targets: the task workspace (``"range"``), as the joint ids span the joint limits: from the
+#: straight knee (z -0.32 m) up to a deep crouch (z -0.08 m), +-25 cm fore and aft; the action filter as the joint
+#: ids'. The first default, a box of +-(0.12, 0.055) m around the nominal foot point, crouched to z -0.21 m only:
+#: a scripted crouch and push did not leave the ground with it, at any stiffness, where the workspace jumps 6 cm
+#: at the default stiffness and the joint ids' map 40 cm (benchmarks/hopper_push.py), and its first two trials
+#: never hopped (docs/TASK_SPACE.md, "the hopper's target map")
+CARTESIAN_MAP = {"target_map": "range", "action_filter": ACTION_FILTER}
 
 
 def height_kernel(h: float) -> float:

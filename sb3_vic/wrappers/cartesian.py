@@ -6,15 +6,16 @@ The policy commands the axes of ``axes`` (one of the robot's ``task_axis_sets``:
 on the arm, the foot relative to the hip on the hopper); the robot's other task axes are held at the
 nominal pose with fixed gains (``held_kx``), as robosuite's OSC_POSITION holds the orientation.
 
-Targets follow one of three maps, in metres (radians on orientation axes), as the joint ones:
+Targets follow one of four maps, in metres (radians on orientation axes), as the joint ones:
 
+- ``"range"``: the robot's ``task_workspace``, ``centre + a * half-width`` (``target_span`` is ignored), as
+  the joint ``"range"`` spans the joint limits;
 - ``"nominal"``: ``x_nominal + a * target_span``, a box around the task point at the robot's
   ``nominal_posture``, which must lie inside the robot's ``task_workspace``;
 - ``"relative"``: ``x + a * target_span`` around the measured task coordinates;
 - ``"incremental"``: ``x_des_prev + a * target_span`` around the previous target (the measured
   coordinates at reset). The last two are clipped to the ``task_workspace``.
 
-The joint maps' ``"range"`` has no task-space counterpart (task axes have no limits of their own).
 Damping is tied to stiffness, ``dx = damping * sqrt(kx)`` per axis. Gains are in the law's form's units:
 N/m and Nm/rad in the plain form, 1/s^2 in the operational one; left at None they are the robot's
 ``cartesian_gains`` for the form.
@@ -30,7 +31,7 @@ import numpy as np
 from sb3_vic.envs.task_space import FORMS, TaskSpaceLaw
 from sb3_vic.wrappers.control import ImpedanceAction, checked_scale, gain_action, gain_range, mapped_gain, per_joint
 
-CARTESIAN_TARGET_MAPS = ("nominal", "relative", "incremental")
+CARTESIAN_TARGET_MAPS = ("range", "nominal", "relative", "incremental")
 
 
 class CartesianTargets(ImpedanceAction):
@@ -39,8 +40,9 @@ class CartesianTargets(ImpedanceAction):
     Args:
         axes: which of the robot's ``task_axis_sets`` the policy commands (default: its first).
         form: the law's form, ``"plain"`` or ``"operational"`` (default: the robot's ``default_task_form``).
-        target_map: ``"nominal"``, ``"relative"`` or ``"incremental"`` (module docstring).
-        target_span: half-width of the map, m (rad on orientation axes), > 0, scalar or per commanded axis.
+        target_map: ``"range"``, ``"nominal"``, ``"relative"`` or ``"incremental"`` (module docstring).
+        target_span: half-width of the map, m (rad on orientation axes), > 0, scalar or per commanded axis;
+            ``"range"`` ignores it.
         held_kx: the stiffness of the axes the policy does not command, scalar or per held axis (default:
             the robot's ``cartesian_gains``).
         damping: ``dx / sqrt(kx)``, >= 0, scalar or per task axis (default: the robot's).
@@ -75,19 +77,20 @@ class CartesianTargets(ImpedanceAction):
         self.held = np.setdiff1d(np.arange(n_task), self.axes)
         self.x_low, self.x_high = (np.asarray(bound, dtype=np.float64) for bound in robot.task_workspace)
         if target_map not in CARTESIAN_TARGET_MAPS:
-            hint = (" ('range' spans joint limits, which task axes do not have; a box around the nominal point is "
-                    "'nominal')" if target_map == "range" else "")
             raise ValueError(f"target_map must be one of {', '.join(map(repr, CARTESIAN_TARGET_MAPS))} in task "
-                             f"space, got {target_map!r}{hint}")
+                             f"space, got {target_map!r}")
         self.target_map = target_map
-        if target_span is None:
-            raise ValueError(f"target_map={target_map!r} needs target_span (m, or rad on orientation axes; > 0, scalar "
-                             f"or {len(self.axes)} numbers)")
-        self.target_span = per_joint("target_span", target_span, len(self.axes), positive=True)
         self.x_nominal = robot.task_coordinates(robot.nominal_posture)
         low, high = self.x_low[self.axes], self.x_high[self.axes]
+        if target_map == "range":  # target_span is the other maps' (an id's default may carry one)
+            self.target_center, self.target_span = (low + high) / 2, (high - low) / 2
+        elif target_span is None:
+            raise ValueError(f"target_map={target_map!r} needs target_span (m, or rad on orientation axes; > 0, scalar "
+                             f"or {len(self.axes)} numbers)")
+        else:
+            self.target_span = per_joint("target_span", target_span, len(self.axes), positive=True)
         if target_map == "nominal":
-            centre = self.x_nominal[self.axes]
+            self.target_center = centre = self.x_nominal[self.axes]
             box_low, box_high = centre - self.target_span, centre + self.target_span
             outside = np.flatnonzero((box_low < low - 1e-9) | (box_high > high + 1e-9))
             if outside.size:
@@ -124,8 +127,8 @@ class CartesianTargets(ImpedanceAction):
 
     def task_targets(self, a: np.ndarray) -> np.ndarray:
         """Targets on the commanded axes (m or rad, shape ``(n_axes,)``) for actions ``a`` in ``[-1, 1]``."""
-        if self.target_map == "nominal":
-            return self.x_nominal[self.axes] + a * self.target_span
+        if self.target_map in ("range", "nominal"):
+            return self.target_center + a * self.target_span
         if self.target_map == "incremental" and self.last_target is not None:
             base = self.last_target
         else:

@@ -4,7 +4,7 @@
 # The hopper study's recipe (sweeps/paper/hopper_study.yml): TD3 on SB3, its tuned entries (hopper_study_zoo.yml; a
 # Cartesian id takes its joint-space counterpart's entry), 150k steps, the study's evaluation, 10 seeds an arm.
 # Cartesian variable gain (Hopper-CartesianVariableGain: the foot relative to the hip, plain form, stiffness per axis
-# log-mapped on 15-300 N/m fore-aft and 75-1500 N/m vertical, targets in a box around the nominal foot point) and
+# log-mapped on 15-300 N/m fore-aft and 75-1500 N/m vertical, targets over the leg's task workspace) and
 # Cartesian fixed gain, against the study's variable gain and its best fixed gain (Kp 10), whose 20 trials are
 # copied here from sweeps/results/hopper_study (the same configs, which the sweep checks when it resumes), so that
 # one report compares the four arms on the same seeds.
@@ -13,6 +13,11 @@
 # (the default is what Kp 5 gives at the foot in the nominal stance), on seeds 0-4; Kp 1 was the study's worst
 # and is left out to save 5 trials. Trials run seed by seed, so a sweep cut short stays balanced.
 # 25 trials of about 25-30 minutes, two side by side: about 6 h.
+# 2026-12-20, after two trials: the ids' first target map, a box of +-(0.12, 0.055) m around the nominal foot
+# point, capped the crouch, and neither trial hopped (final returns 31 and 31; a scripted crouch and push did not
+# leave the ground at any stiffness, benchmarks/hopper_push.py). The ids' default became the task workspace
+# (target_map "range", the counterpart of the joint ids' range map) before any trial with it ran; the two trials
+# moved to sweeps/results/hopper_task_space_old_box and the study restarted. The rules below are unchanged.
 # Rules, written on 2026-12-19 before any trial ran:
 # - The Cartesian fixed gain with the highest median final return over seeds 0-4 is the best; it gets seeds 5-9
 #   (an arm line added then, saying so). The verdict compares Cartesian variable gain with it and with Kp 10.

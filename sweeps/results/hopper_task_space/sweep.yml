@@ -1,0 +1,127 @@
+out: /work/main/sweeps/results/hopper_task_space
+algo: td3
+conf_file: sweeps/paper/hopper_study_zoo.yml
+n_timesteps: 150000
+eval_freq: 10000
+eval_episodes: 5
+solved_threshold: 100
+seeds:
+- 0
+- 1
+- 2
+- 3
+- 4
+- 5
+- 6
+- 7
+- 8
+- 9
+arms:
+- env: sb3_vic/Hopper-VariableGain-v0
+  seeds:
+  - 0
+  - 1
+  - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
+- env: sb3_vic/Hopper-FixedGain-v0
+  env_kwargs:
+    kp: 10.0
+  seeds:
+  - 0
+  - 1
+  - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
+  - 0
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  seeds:
+  - 0
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 90.0
+      - 450.0
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 0
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
+  - 1
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  seeds:
+  - 1
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 90.0
+      - 450.0
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 1
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
+  - 2
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  seeds:
+  - 2
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 90.0
+      - 450.0
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 2
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
+  - 3
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  seeds:
+  - 3
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 90.0
+      - 450.0
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 3
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
+  - 4
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  seeds:
+  - 4
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 90.0
+      - 450.0
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 4
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
