@@ -141,6 +141,15 @@ def test_the_range_map_spans_the_task_workspace_and_ignores_target_span():
     env.close()
 
 
+def test_the_range_map_needs_a_finite_workspace():
+    class UnboundedHopper(HopperEnv):
+        task_workspace = ((-0.25, -np.inf), (0.25, -0.08))
+
+    with pytest.raises(ValueError, match="target_map='range' spans the task_workspace.*not finite") as error:
+        CartesianFixedGain(UnboundedHopper(randomize_ground=False), target_map="range")
+    assert "\n" not in str(error.value)
+
+
 @pytest.mark.parametrize("control", ["CartesianFixedGain", "CartesianVariableGain"])
 def test_the_hoppers_cartesian_ids_crouch_deep_and_push_off_into_the_air(control):
     """The ids' default map reaches the joint ids' deep crouch: a crouch (the foot up at z -0.08 m) and a push to

@@ -83,6 +83,10 @@ class CartesianTargets(ImpedanceAction):
         self.x_nominal = robot.task_coordinates(robot.nominal_posture)
         low, high = self.x_low[self.axes], self.x_high[self.axes]
         if target_map == "range":  # target_span is the other maps' (an id's default may carry one)
+            if not np.all(np.isfinite(low) & np.isfinite(high)):
+                raise ValueError(f"target_map='range' spans the task_workspace, and {type(robot).__name__}'s is not "
+                                 f"finite on the commanded axes ([{low.tolist()}, {high.tolist()}]): use 'nominal', "
+                                 "'relative' or 'incremental' with a target_span")
             self.target_center, self.target_span = (low + high) / 2, (high - low) / 2
         elif target_span is None:
             raise ValueError(f"target_map={target_map!r} needs target_span (m, or rad on orientation axes; > 0, scalar "
