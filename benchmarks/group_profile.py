@@ -56,7 +56,7 @@ def main() -> None:
     from sb3_vic import train
 
     parts = [(groups, "learn_in_lockstep", "the lockstep loop (all below)"),
-             (OffPolicyAlgorithm, "collect_rollouts", "SB3's collect_rollouts (the next five)"),
+             (OffPolicyAlgorithm, "collect_rollouts", "SB3's collect_rollouts (the indented rows)"),
              (dummy_vec_env.DummyVecEnv, "step_wait", "  env step (DummyVecEnv, evaluations' too)"),
              (dummy_vec_env, "deepcopy", "    DummyVecEnv's copy of the infos"),
              (CallbackList, "on_step", "  callbacks (the evaluation's episodes included)"),
