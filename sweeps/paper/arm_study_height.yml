@@ -50,6 +50,9 @@
 # uncertainty"): variable gain, Cartesian "better" (P(Cartesian > joint) = 0.96 [0.76, 1.00]) but not "faster" (median
 # first solve 110k against 120k, but 4 of 5 seeds ever solved against 5 of 5); fixed gain, "no difference shown"
 # (0.52 [0.12, 0.88]) and not faster (230k against 130k).
+# The seeds 5-9 extension, read on 2026-12-20 by its rule above, at 10 seeds an arm (docs/REPRODUCTION.md, Fig. 6a):
+# P(0.3x fixed > variable) = 0.23 [0.04, 0.46], a CI below 0.5, so variable gain wins on final scores; both arms
+# solved 9 of 10 seeds. The 4 units took 3,969-3,975 s (groups of 2, side by side) and 2,409-2,714 s (groups of 1).
 out: sweeps/results/arm_study_height
 algo: sac
 backend: sbx
