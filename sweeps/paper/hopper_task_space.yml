@@ -18,6 +18,11 @@
 # leave the ground at any stiffness, benchmarks/hopper_push.py). The ids' default became the task workspace
 # (target_map "range", the counterpart of the joint ids' range map) before any trial with it ran; the two trials
 # moved to sweeps/results/hopper_task_space_old_box and the study restarted. The rules below are unchanged.
+# 2026-12-22, after seeds 0-2 of every Cartesian arm (final returns: variable 36, 27, 32; fixed default 39, 37, 35;
+# 0.6x 39, 40, 40; 2x 51, 65, 96): the best fixed gain is decided before seeds 3-4, because 2x kx's median over
+# seeds 0-4 is at least 51 whatever those give, and the default's and 0.6x's at most 39 and 40. So 2x kx gets
+# seeds 5-9 now, beside Cartesian variable gain's, and the two others' seed 4 runs last. These trials ran at
+# 890-1070 s, two side by side with nothing else on the machine; the earlier 1400-2270 s ran beside the arm panel.
 # Rules, written on 2026-12-19 before any trial ran:
 # - The Cartesian fixed gain with the highest median final return over seeds 0-4 is the best; it gets seeds 5-9
 #   (an arm line added then, saying so). The verdict compares Cartesian variable gain with it and with Kp 10.
@@ -50,6 +55,19 @@ arms:
   - {env: sb3_vic/Hopper-CartesianFixedGain-v0, seeds: [3]}
   - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[90.0, 450.0], [300.0, 1500.0]]}, seeds: [3]}
   - {env: sb3_vic/Hopper-CartesianVariableGain-v0, seeds: [4]}
+  - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[300.0, 1500.0]]}, seeds: [4]}
+  # The best Cartesian fixed gain, 2x kx (decided 2026-12-22, see above), gets seeds 5-9, seed by seed beside
+  # Cartesian variable gain's.
+  - {env: sb3_vic/Hopper-CartesianVariableGain-v0, seeds: [5]}
+  - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[300.0, 1500.0]]}, seeds: [5]}
+  - {env: sb3_vic/Hopper-CartesianVariableGain-v0, seeds: [6]}
+  - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[300.0, 1500.0]]}, seeds: [6]}
+  - {env: sb3_vic/Hopper-CartesianVariableGain-v0, seeds: [7]}
+  - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[300.0, 1500.0]]}, seeds: [7]}
+  - {env: sb3_vic/Hopper-CartesianVariableGain-v0, seeds: [8]}
+  - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[300.0, 1500.0]]}, seeds: [8]}
+  - {env: sb3_vic/Hopper-CartesianVariableGain-v0, seeds: [9]}
+  - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[300.0, 1500.0]]}, seeds: [9]}
+  # Seed 4 of the two fixed gains that cannot be the best any more: they complete the choice's seeds 0-4, last.
   - {env: sb3_vic/Hopper-CartesianFixedGain-v0, seeds: [4]}
-  - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[90.0, 450.0], [300.0, 1500.0]]}, seeds: [4]}
-  - {env: sb3_vic/Hopper-CartesianVariableGain-v0, seeds: [5, 6, 7, 8, 9]}
+  - {env: sb3_vic/Hopper-CartesianFixedGain-v0, env_kwargs: {kx: [[90.0, 450.0]]}, seeds: [4]}
