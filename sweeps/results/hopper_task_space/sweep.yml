@@ -107,13 +107,8 @@ arms:
   seeds:
   - 4
 - env: sb3_vic/Hopper-CartesianFixedGain-v0
-  seeds:
-  - 4
-- env: sb3_vic/Hopper-CartesianFixedGain-v0
   env_kwargs:
     kx:
-    - - 90.0
-      - 450.0
     - - 300.0
       - 1500.0
   seeds:
@@ -121,7 +116,60 @@ arms:
 - env: sb3_vic/Hopper-CartesianVariableGain-v0
   seeds:
   - 5
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 5
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
   - 6
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 6
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
   - 7
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 7
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
   - 8
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 8
+- env: sb3_vic/Hopper-CartesianVariableGain-v0
+  seeds:
   - 9
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 300.0
+      - 1500.0
+  seeds:
+  - 9
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  seeds:
+  - 4
+- env: sb3_vic/Hopper-CartesianFixedGain-v0
+  env_kwargs:
+    kx:
+    - - 90.0
+      - 450.0
+  seeds:
+  - 4
