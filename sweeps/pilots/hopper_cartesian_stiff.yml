@@ -3,7 +3,7 @@
 #   python -m sb3_vic.sweep sweeps/pilots/hopper_cartesian_stiff.yml --max-workers 2
 #   python -m sb3_vic.report sweeps/results/hopper_cartesian_stiff
 # Why: in the study the Cartesian fixed gain scores more the stiffer it is (median final returns on seeds 0-3:
-# 0.6x kx 39, 1x 38, 2x 65, the only one of the three that hops), and the scripted crouch-and-push jumps 6, 11 and
+# 0.6x kx 39.5, 1x 38, 2x 80.5, the only one of the three that hops), and the scripted crouch-and-push jumps 6, 11 and
 # 15 cm at 1x, 2x and 4x (docs/TASK_SPACE.md), against 40 cm for joint Kp 5. The study's range stops at 2x, which
 # is also Cartesian variable gain's top stiffness. So: Cartesian fixed gain at 4x kx (600, 3000) N/m, and
 # Cartesian variable gain with its range's top raised to the same 4x, on seeds 0 and 1, at the study's recipe
