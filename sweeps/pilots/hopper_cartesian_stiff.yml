@@ -14,6 +14,9 @@
 # - if the raised range lifts Cartesian variable gain above its study arm on both seeds (36 and 27), the same
 #   holds for variable gain.
 # Either way the study's verdict is read at its own range, as its rules fixed before it ran.
+# Ran 2026-12-22, 715-918 s a trial two side by side. Final returns: 4x fixed gain 77 and 144 (2x: 51, 65),
+# variable gain with its top at 4x 43 and 33 (study arm: 36, 27; its seed 0 hops, 3.4 hops an episode). Both
+# rules hold: the study's range caps the Cartesian hopper in part (docs/REPRODUCTION.md, task space on the hopper).
 out: sweeps/results/hopper_cartesian_stiff
 algo: td3
 conf_file: sweeps/paper/hopper_study_zoo.yml
