@@ -22,24 +22,35 @@ def rss_mb() -> float:
         return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
 
 
-def soak(total_steps: int) -> float:
-    """Step every registered id with random actions, ``total_steps`` in all; returns the RSS growth (MB) after
-    the first id's warm-up."""
-    ids = sb3_vic.registered_ids()
-    per_id = total_steps // len(ids)
-    rng = np.random.default_rng(0)
-    start, rss_start, rss_after_warmup = time.perf_counter(), rss_mb(), None
+def run_every_id(ids: list[str], steps_per_id: int, rng: np.random.Generator) -> None:
+    """Make each id, step it ``steps_per_id`` times with uniform random actions (resetting at episode ends),
+    and close it."""
     for index, env_id in enumerate(ids):
         env = gym.make(env_id)
         env.reset(seed=index)
-        for step in range(per_id):
+        for _ in range(steps_per_id):
             obs, reward, terminated, truncated, info = env.step(rng.uniform(-1, 1, env.action_space.shape))
             assert np.all(np.isfinite(obs)) and np.isfinite(reward)
             if terminated or truncated:
                 env.reset()
-            if index == 0 and step == per_id // 10:
-                rss_after_warmup = rss_mb()
         env.close()
+
+
+def soak(total_steps: int) -> float:
+    """Step every registered id with random actions, ``total_steps`` in all; returns the RSS growth (MB) from
+    the end of a warm-up to the end.
+
+    The warm-up makes and steps every id once first: a robot's first load allocates memory that stays with the
+    process (the Panda's about 60 MB, the hopper's about 30 MB), reused by every later env, so it is not a
+    leak; whether it falls inside the soak or before it depends on which tests an xdist worker ran earlier.
+    """
+    ids = sb3_vic.registered_ids()
+    rng = np.random.default_rng(0)
+    start, rss_start = time.perf_counter(), rss_mb()
+    run_every_id(ids, steps_per_id=20, rng=rng)
+    rss_after_warmup = rss_mb()
+    per_id = total_steps // len(ids)
+    run_every_id(ids, per_id, rng)
     rss_end = rss_mb()
     growth = rss_end - rss_after_warmup
     print(f"\nsoak: {per_id * len(ids)} steps over {len(ids)} ids in {time.perf_counter() - start:.0f} s; "
