@@ -1,7 +1,8 @@
 """Soak: random actions across every id, no error, bounded memory.
 
-The default suite runs 40k env steps (about 10-20 s) with the same memory bound as the full soak; the full
-1e6 steps run with ``pytest -m benchmark -n 0 tests/test_soak.py -s`` (about 10 minutes on 2 cores).
+The slow tier (``pytest -m slow``) runs 40k env steps after a warm-up over every id (about 40 s on this
+2-core machine) with the same memory bound as the full soak; the full 1e6 steps run with
+``pytest -m benchmark -n 0 tests/test_soak.py -s`` (about 10 minutes on 2 cores).
 """
 
 import os
