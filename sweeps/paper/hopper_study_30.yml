@@ -23,7 +23,8 @@
 # Result (2026-12-22, all 40 trials; the study's 20 copied into trials/ by the pooling rule): Kp 10 225 [220, 230],
 # 30 of 30 solved, flat (+1.5 %); variable gain 166 [151, 179], 27 of 30, still rising (+14.8 %); P(Kp 10 >
 # variable) = 0.96 [0.92, 1.00]: "fixed gain is better" stays. Apart, P(SBX groups > SB3 study) = 0.66 [0.39,
-# 0.87] for variable gain and 0.34 [0.15, 0.62] for Kp 10 (docs/REPRODUCTION.md, "Thirty seeds an arm").
+# 0.87] for variable gain and 0.34 [0.15, 0.62] for Kp 10 (python benchmarks/seed_split.py
+# sweeps/results/hopper_study_30 --below 10; docs/REPRODUCTION.md, "Thirty seeds an arm").
 out: sweeps/results/hopper_study_30
 algo: td3
 backend: sbx
