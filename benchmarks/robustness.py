@@ -2,13 +2,17 @@
 and under a sweep of perturbation sizes, on the same evaluation seeds for every trial.
 
     python benchmarks/robustness.py sweeps/results/hopper_randomized    # evaluates the trials not yet measured
+    python benchmarks/robustness.py sweeps/results/arm_randomized_height --margin 0.2
 
 Each trial's measurement is kept in ``<trial>/reality_gap.json`` (in git, while the models are not), so run it
 as trials finish, on the machine that trained them. The conditions: the robot's ``reality_gaps`` and the
 ideal actuator, then one perturbation at a time at growing size: motor strength 0.7-1.0, joint friction 0-2x
 the top of the robot's ``actuator_randomization`` preset (Coulomb and viscous together) and a command delay of
 0-20 ms. Writes ``<sweep>/report/reality_gap.md`` (per arm: the mean over its trials of each condition's solved
-fraction and return) and ``reality_gap.png`` (solved fraction against each perturbation's size, one line an arm).
+fraction and return), ``reality_gap.png`` (solved fraction against each perturbation's size, one line an arm) and,
+where a parametrisation was trained both with ``actuator=randomized`` and without, the verdicts by the rules of
+``sweeps/paper/{hopper,arm}_randomized*.yml`` (``--margin``: the solved fraction "closing the gap" may lose, one seed
+of the arm's: 0.1 on the hopper's 10 seeds, 0.2 on the arm's 5).
 """
 
 from __future__ import annotations
@@ -24,6 +28,8 @@ SEEDS = [0, 1, 2, 3, 4]
 STRENGTHS = (0.7, 0.8, 0.9, 1.0)
 FRICTION_SCALES = (0.0, 0.5, 1.0, 2.0)
 DELAYS_MS = (0, 5, 10, 20)
+RANDOMIZED = "actuator=randomized"  # the arm-label word of a trial trained under the randomisation preset
+SOLVED_EPISODES = 0.8  # a trial is solved under a condition when 4 of its 5 episodes are
 
 
 #: the labels of each perturbation's sizes, in order
@@ -75,7 +81,7 @@ def measure(trial: Path) -> dict[str, Any] | None:
     return measured
 
 
-def write_report(sweep: Path, measured: list[dict[str, Any]]) -> None:
+def write_report(sweep: Path, measured: list[dict[str, Any]], verdict: list[str]) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -98,7 +104,7 @@ def write_report(sweep: Path, measured: list[dict[str, Any]]) -> None:
         f"# The reality gap of {sweep}'s final models", "",
         f"`python benchmarks/robustness.py {sweep}`: each trial's final model on evaluation seeds "
         f"{SEEDS[0]}-{SEEDS[-1]} under each condition; per arm, the mean over its trials of the fraction of "
-        "episodes solved (the robot's solved criteria) · the mean return.", "", *rows, ""]))
+        "episodes solved (the robot's solved criteria) · the mean return.", "", *rows, "", *verdict]))
     axes_of = (("strength", STRENGTHS, "motor strength"),
                ("friction", FRICTION_SCALES, "friction (x the preset's top)"),
                ("delay", DELAYS_MS, "command delay (ms)"))
@@ -115,9 +121,74 @@ def write_report(sweep: Path, measured: list[dict[str, Any]]) -> None:
     figure.savefig(out / "reality_gap.png", dpi=120)
 
 
+def parametrisation(arm: str) -> str:
+    """``arm``'s label without the randomisation word: the arm it is compared with."""
+    return " ".join(word for word in arm.split() if word != RANDOMIZED)
+
+
+def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list[str]:
+    """The sweep files' rules, per parametrisation trained with and without randomisation (markdown lines).
+
+    "Closes the gap": the fraction of trials solved under "all of them" trained with randomisation is at least
+    the ideal one trained without, minus ``margin``, and P(with > without) on the mean return over the robot's
+    reality-gap conditions (every condition but the ideal one and the size sweeps) has a 95 % CI above 0.5.
+    "Cost": P(without > with) on the ideal return, claimed where its CI lies above 0.5. "Degrades least":
+    P(a smaller drop from ideal to "all of them") between parametrisations, trained with randomisation."""
+    from sb3_vic.report import improvement_probabilities
+
+    labels = list(measured[0]["conditions"])
+    swept = {label for sizes in SIZES.values() for label in sizes}
+    gaps = [label for label in labels if label != "ideal" and label not in swept]
+    everything = next(label for label in gaps if label.startswith("all of them"))
+    by_parametrisation: dict[str, dict[str, list[dict[str, Any]]]] = {}
+    for m in measured:
+        side = "with" if RANDOMIZED in m["arm"].split() else "without"
+        by_parametrisation.setdefault(parametrisation(m["arm"]), {"with": [], "without": []})[side].append(m)
+
+    def solved(trials: list[dict[str, Any]], label: str) -> float:
+        return float(np.mean([t["conditions"][label]["mean"]["solved"] >= SOLVED_EPISODES for t in trials]))
+
+    def returns(trials: list[dict[str, Any]], chosen: list[str]) -> np.ndarray:
+        return np.array([np.mean([t["conditions"][label]["mean"]["return"] for label in chosen]) for t in trials])
+
+    def probability(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
+        found = improvement_probabilities({"x": x, "y": y})[0]
+        return found["probability"], *found["ci"]
+
+    lines = ["## Verdicts by the sweep file's rules", "",
+             f"`python benchmarks/robustness.py {sweep} --margin {margin}`; a trial is solved under a condition when "
+             f"{SOLVED_EPISODES:.0%} of its episodes are; the reality-gap conditions: {', '.join(gaps)}.", "",
+             "| parametrisation | trials with · without | solved, all of them, with | solved, ideal, without | "
+             "P(with > without), reality-gap return | closes the gap | P(without > with), ideal return | cost |",
+             "|---|---|---|---|---|---|---|---|"]
+    drops = {}
+    for name, sides in sorted(by_parametrisation.items()):
+        with_, without = sides["with"], sides["without"]
+        if with_:
+            drops[name] = returns(with_, ["ideal"]) - returns(with_, [everything])
+        if not (with_ and without):
+            continue
+        gap_p, gap_low, gap_high = probability(returns(with_, gaps), returns(without, gaps))
+        cost_p, cost_low, cost_high = probability(returns(without, ["ideal"]), returns(with_, ["ideal"]))
+        closes = solved(with_, everything) >= solved(without, "ideal") - margin and gap_low > 0.5
+        lines.append(f"| {name} | {len(with_)} · {len(without)} | {solved(with_, everything):.0%} | "
+                     f"{solved(without, 'ideal'):.0%} | {gap_p:.2f} [{gap_low:.2f}, {gap_high:.2f}] | "
+                     f"{'yes' if closes else 'no'} | {cost_p:.2f} [{cost_low:.2f}, {cost_high:.2f}] | "
+                     f"{'yes' if cost_low > 0.5 else 'not shown'} |")
+    lines += ["", f"Degrades least, trained with randomisation: the drop in mean return from ideal to \"{everything}\"",
+              ""]
+    for x, y in ((x, y) for i, x in enumerate(drops) for y in list(drops)[i + 1:]):
+        p, low, high = probability(-drops[x], -drops[y])
+        lines.append(f"- {x} (mean drop {drops[x].mean():.1f}) against {y} ({drops[y].mean():.1f}): "
+                     f"P(a smaller drop) = {p:.2f} [{low:.2f}, {high:.2f}]")
+    return lines + [""]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("sweep", type=Path, help="a sweep's out folder")
+    parser.add_argument("--margin", type=float, default=0.1,
+                        help="the solved fraction a parametrisation closing the gap may lose (one seed of its arm's)")
     args = parser.parse_args()
     measured = []
     for trial in sorted((args.sweep / "trials").glob("*/result.json")):
@@ -127,7 +198,7 @@ def main() -> None:
         else:
             measured.append(result)
     if measured:
-        write_report(args.sweep, measured)
+        write_report(args.sweep, measured, verdicts(args.sweep, measured, args.margin))
         print(f"{len(measured)} trials; wrote {args.sweep / 'report' / 'reality_gap.md'}")
 
 

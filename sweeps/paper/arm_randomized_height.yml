@@ -4,7 +4,7 @@
 # actuator_randomization preset: delay 0-4 ms, strength 0.9-1.1, Coulomb 0-1 Nm, viscous 0-0.5 Nm s/rad, drawn per
 # episode) and without it.
 #   python -m sb3_vic.sweep sweeps/paper/arm_randomized_height.yml --max-workers 2
-#   python benchmarks/robustness.py sweeps/results/arm_randomized_height     # the reality gap of every final model
+#   python benchmarks/robustness.py sweeps/results/arm_randomized_height --margin 0.2  # reality gap and verdicts
 #   python -m sb3_vic.report sweeps/results/arm_randomized_height
 # The height panel's recipe (sweeps/paper/arm_study_height.yml): SAC on SBX, the packaged entry, 300k steps, seeds 0-4
 # on circles 0-4, evaluation every 10k steps over 5 episodes. The arms trained without randomisation rerun the

@@ -1,7 +1,7 @@
 # Issue 47, point 2: does training under randomised actuators keep the hopper's policies hopping across the
 # reality gap, at what cost in the ideal simulator, and which parametrisation degrades least?
 #   python -m sb3_vic.sweep sweeps/paper/hopper_randomized.yml --max-workers 2
-#   python benchmarks/robustness.py sweeps/results/hopper_randomized      # the reality gap of every final model
+#   python benchmarks/robustness.py sweeps/results/hopper_randomized      # reality gap and verdicts (margin 0.1)
 #   python -m sb3_vic.report sweeps/results/hopper_randomized
 # Variable gain and the best fixed gain (Kp 10, the hopper study's), each trained with actuator: randomized
 # (the hopper's actuator_randomization preset: delay 0-3 ms, strength 0.9-1.1, Coulomb 0-0.05 Nm, viscous
