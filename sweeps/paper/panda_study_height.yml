@@ -21,6 +21,14 @@
 # same): seeds_per_process 5 -> 2, and the cost above was the benchmark's rate, not a study's. Measured on the KUKA
 # height panel the same day: a group of 5 SAC seeds reached 70k of 300k steps in 62 minutes beside another group
 # (~4.5 h, longer than a sitting, which then loses it); a group of 2 reached 170k in those 62 minutes (~1.8 h).
+# The fixed-gain choice, run on 2026-12-22 (2,135-2,194 s a group of 2 beside a hopper trial): final measurements
+# (the returns the KUKA choice compared, sweeps/paper/arm_fixed_kp.yml) on seeds 0 / 1, median:
+#   default 383 / 1332, 857, solved 0 and 0 of 5 final episodes (mean force errors 52 and 66 N);
+#   0.3x 1557 / 1399, 1478, solved 0 and 2 of 5 (2.9 and 1.2 N off);
+#   0.1x 1341 / 1664, 1502, solved 5 and 5 of 5.
+# By the rule 0.1x (60, 60, 60, 60, 25, 15, 5 Nm/rad) is the best fixed gain, and its arm line now runs seeds 2-4 too.
+# On the last evaluation (300k steps, the report's "final") the two soft gains' medians are 1515.555 (0.1x) and
+# 1515.548 (0.3x): the same order, by a hair; the solved criteria separate them clearly.
 out: sweeps/results/panda_study_height
 algo: sac
 backend: sbx
@@ -32,6 +40,6 @@ seeds_per_process: 2
 arms:
   - {env: sb3_vic/PandaCircleHeight-FixedGain-v0, env_kwargs: &circles {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}, seeds: [0, 1]}
   - {env: sb3_vic/PandaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[180.0, 180.0, 180.0, 180.0, 75.0, 45.0, 15.0]]}, seeds: [0, 1]}
-  - {env: sb3_vic/PandaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[60.0, 60.0, 60.0, 60.0, 25.0, 15.0, 5.0]]}, seeds: [0, 1]}
+  - {env: sb3_vic/PandaCircleHeight-FixedGain-v0, env_kwargs: {<<: *circles, kp: [[60.0, 60.0, 60.0, 60.0, 25.0, 15.0, 5.0]]}, seeds: [0, 1, 2, 3, 4]}  # the best: seeds 2-4 added 2026-12-22
   - {env: sb3_vic/PandaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [0, 1, 2, 3, 4]}
   - {env: sb3_vic/PandaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [0, 1, 2, 3, 4]}
