@@ -173,7 +173,7 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
         closes = solved(with_, everything) >= solved(without, "ideal") - margin and gap_low > 0.5
         lines.append(f"| {name} | {len(with_)} · {len(without)} | {solved(with_, everything):.0%} | "
                      f"{solved(without, 'ideal'):.0%} | {gap_p:.2f} [{gap_low:.2f}, {gap_high:.2f}] | "
-                     f"{'yes' if closes else 'no'} | {cost_p:.2f} [{cost_low:.2f}, {cost_high:.2f}] | "
+                     f"{'yes' if closes else 'not shown'} | {cost_p:.2f} [{cost_low:.2f}, {cost_high:.2f}] | "
                      f"{'yes' if cost_low > 0.5 else 'not shown'} |")
     lines += ["", f"Degrades least, trained with randomisation: the drop in mean return from ideal to \"{everything}\"",
               ""]
