@@ -48,7 +48,10 @@ Written to ``<out>/``, atomically, after each arm:
   evaluation score.
 
 Running the command again skips the arms already in ``tuned.yml`` when their search was the
-same, and refuses a changed one. Everything is checked before Ray starts: an unknown
+same, and refuses a changed one. An arm stopped part way (Ctrl-C, or a kill after Ray Tune's last
+save of its state) resumes at the trial: ``Tuner.restore`` keeps its finished trials and its
+sampler's state, and starts its unfinished trials again from their first step.
+Everything is checked before Ray starts: an unknown
 hyperparameter, an empty range or choice, a budget below one evaluation, two arms on one id.
 On a multi-node cluster (``--address``) the trials write into ``out``, so ``out`` must be on a
 filesystem every node mounts (Ray Tune's own requirement since Ray 2.7).
@@ -58,6 +61,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import shutil
 import sys
 from pathlib import Path
 from typing import Any
@@ -228,6 +232,8 @@ def trainable(params: dict[str, Any], *, arm: dict[str, Any], tuning: dict[str, 
     configs = [run_config(tuning["algo"], arm["env"], seed, tuning["conf_file"], overrides, arm.get("env_kwargs"),
                           tuning["backend"]) for seed in seeds]
     trial_dir = Path(folder) / tune.get_context().get_trial_id()
+    if trial_dir.exists():  # a trial that a stopped tuning left unfinished starts again, resumed
+        shutil.rmtree(trial_dir)
     run_dirs = [trial_dir] if len(seeds) == 1 else [trial_dir / f"seed={seed}" for seed in seeds]
     for run_dir in run_dirs:
         run_dir.mkdir(parents=True)
@@ -254,8 +260,9 @@ def arm_name(arm: dict[str, Any]) -> str:
     return arm["env"].split("/")[-1] + kwargs.replace(" ", "")
 
 
-def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[dict[str, Any]]:
-    """Search one arm; its trials (``params``, ``env_steps`` reached, last ``score``), best first."""
+def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[dict[str, Any]] | None:
+    """Search one arm, or resume its stopped search; its trials (``params``, ``env_steps`` reached, last
+    ``score``), best first, or None when the search was stopped before its last trial ended."""
     from optuna.samplers import TPESampler
     from ray import tune
     from ray.tune.schedulers import ASHAScheduler
@@ -265,17 +272,27 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
     if tuning["conf_file"]:  # Ray Tune runs a trial in its own folder: a relative path would not resolve there
         tuning = {**tuning, "conf_file": str(Path(tuning["conf_file"]).resolve())}
     start, _ = entry_point(arm_entry(arm, tuning), tuning["search"])
-    sampler = TPESampler(seed=tuning["seed"], n_startup_trials=tuning["startup_trials"])
-    searcher = OptunaSearch(metric="score", mode="max", sampler=sampler,
-                            points_to_evaluate=[start] if start is not None else None)
-    scheduler = ASHAScheduler(time_attr="env_steps", metric="score", mode="max", max_t=tuning["n_timesteps"],
-                              grace_period=tuning["grace_period"], reduction_factor=REDUCTION_FACTOR)
-    function = tune.with_parameters(trainable, arm=arm, tuning=tuning, folder=str(folder))
-    tuner = tune.Tuner(tune.with_resources(function, {"cpu": 1}), param_space=param_space(tuning["search"]),
-                       tune_config=tune.TuneConfig(search_alg=searcher, scheduler=scheduler,
-                                                   num_samples=tuning["trials"], max_concurrent_trials=workers),
-                       run_config=tune.RunConfig(storage_path=str(folder), name="tune", verbose=0))
+    function = tune.with_resources(tune.with_parameters(trainable, arm=arm, tuning=tuning, folder=str(folder)),
+                                   {"cpu": 1})
+    if tune.Tuner.can_restore(folder / "tune"):
+        print(f"sb3_vic.tune: resuming {arm_name(arm)}'s search: its finished trials stay, its unfinished ones "
+              "start again", flush=True)
+        tuner = tune.Tuner.restore(str(folder / "tune"), function, resume_unfinished=True)
+    else:
+        sampler = TPESampler(seed=tuning["seed"], n_startup_trials=tuning["startup_trials"])
+        searcher = OptunaSearch(metric="score", mode="max", sampler=sampler,
+                                points_to_evaluate=[start] if start is not None else None)
+        scheduler = ASHAScheduler(time_attr="env_steps", metric="score", mode="max", max_t=tuning["n_timesteps"],
+                                  grace_period=tuning["grace_period"], reduction_factor=REDUCTION_FACTOR)
+        tuner = tune.Tuner(function, param_space=param_space(tuning["search"]),
+                           tune_config=tune.TuneConfig(search_alg=searcher, scheduler=scheduler,
+                                                       num_samples=tuning["trials"], max_concurrent_trials=workers),
+                           run_config=tune.RunConfig(storage_path=str(folder), name="tune", verbose=0))
     results = tuner.fit()
+    if results.num_terminated + results.num_errors < tuning["trials"]:  # Ray Tune caught Ctrl-C and saved
+        print(f"sb3_vic.tune: stopped: {results.num_terminated + results.num_errors} of {arm_name(arm)}'s "
+              f"{tuning['trials']} trials ended; the same command resumes its search", file=sys.stderr)
+        return None
     trials = []
     for result in results:
         if result.error is not None or not result.metrics:
@@ -344,17 +361,20 @@ def run_tuning(tuning: dict[str, Any], address: str | None = None, workers: int 
     # a tuning recorded before seeds, backend, conf_file and startup_trials existed ran their defaults
     before = {"backend": "sb3", "conf_file": None, "startup_trials": STARTUP_TRIALS,
               "seeds": [before.get("seed", 0)], **before}
-    if tuned and before != search:
+    if recorded and before != search:  # an arm tuned, or one stopped part way, under another search
         raise ConfigError(f"{out} holds a tuning with another search ({recorded.get('search')!r}); give this one "
                           "another out folder, or restore the search it ran with")
     pending = [arm for arm in tuning["arms"] if arm["env"] not in tuned]
     results: dict[str, list[dict[str, Any]]] = recorded.get("results", {})
     if not pending:
         return tuned_path
+    atomic_write_text(record_path, yaml.safe_dump({"search": search, "results": results}, sort_keys=False))
     start_ray(address, workers)
     try:
         for arm in pending:
             trials = tune_arm(arm, tuning, workers)
+            if trials is None:
+                raise KeyboardInterrupt
             results[arm_name(arm)] = trials
             best = next((t for t in trials if not math.isnan(t["score"])), None)
             if best is None:

@@ -1,6 +1,10 @@
 """sb3_vic.tune: per-arm Ray Tune + Optuna + ASHA searches with an equal budget, written as zoo entries."""
 
+import os
 import shutil
+import signal
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -105,6 +109,45 @@ def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_a
     with pytest.raises(ConfigError, match="holds a tuning with another search"):
         run_tuning(changed)
 
+
+
+@pytest.mark.slow
+def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path, capsys):
+    """Ctrl-C once the second of three trials has started (one at a time, so the first has ended): no tuned entry,
+    exit 130; the same command keeps the first trial as it was, starts the second again and runs the third."""
+    out = tmp_path / "out"
+    arm = out / "Hopper-FixedGain-v0"
+    path = write(tmp_path, CONFIG.format(out=out).replace("trials: 2", "trials: 3").replace(
+        "n_timesteps: 400", "n_timesteps: 1200"))
+
+    def trial_folders() -> list[Path]:
+        return sorted((d for d in arm.glob("*") if d.is_dir() and d.name != "tune"), key=lambda d: d.stat().st_ctime)
+
+    def interrupt_once_the_second_trial_starts() -> None:
+        deadline = time.monotonic() + 600
+        while len(trial_folders()) < 2 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Thread(target=interrupt_once_the_second_trial_starts, daemon=True).start()
+    with pytest.raises(SystemExit) as stop:
+        main([str(path), "--workers", "1"])
+    assert stop.value.code == 130
+    assert "trials ended; the same command resumes its search" in capsys.readouterr().err
+    assert not (out / "tuned.yml").exists()
+    first = trial_folders()[0]
+    finished = first / "evaluations.npz"
+    assert np.load(finished)["timesteps"][-1] == 1200
+    written = finished.stat().st_mtime_ns
+
+    main([str(path), "--workers", "1"])
+    assert "resuming Hopper-FixedGain-v0's search" in capsys.readouterr().out
+    trials = yaml.safe_load((out / "tuning.yml").read_text())["results"]["Hopper-FixedGain-v0"]
+    assert len(trials) == 3 and first.name in [t["trial"] for t in trials]
+    assert finished.stat().st_mtime_ns == written  # the finished trial was kept, not trained again
+    for t in trials:  # the restarted one too: a whole run folder, to the steps its record says
+        assert np.load(arm / t["trial"] / "evaluations.npz")["timesteps"][-1] == t["env_steps"] > 0
+    assert (out / "tuned.yml").exists()
 
 @pytest.mark.slow
 def test_a_failed_trial_is_recorded_the_best_comes_from_the_others_and_an_arm_that_only_fails_is_an_error(
