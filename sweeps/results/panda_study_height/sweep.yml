@@ -53,6 +53,9 @@ arms:
   seeds:
   - 0
   - 1
+  - 2
+  - 3
+  - 4
 - env: sb3_vic/PandaCircleHeight-VariableGain-v0
   env_kwargs: *id002
   seeds:
