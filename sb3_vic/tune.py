@@ -50,7 +50,8 @@ Written to ``<out>/``, atomically, after each arm:
 Running the command again skips the arms already in ``tuned.yml`` when their search was the
 same, and refuses a changed one. An arm stopped part way (Ctrl-C, or a kill after Ray Tune's last
 save of its state) resumes at the trial: ``Tuner.restore`` keeps its finished trials and its
-sampler's state, and starts its unfinished trials again from their first step.
+sampler's state, and starts its unfinished trials again from their first step (with the trials at
+once, ``--workers``, of its first run).
 Everything is checked before Ray starts: an unknown
 hyperparameter, an empty range or choice, a budget below one evaluation, two arms on one id.
 On a multi-node cluster (``--address``) the trials write into ``out``, so ``out`` must be on a
@@ -232,7 +233,7 @@ def trainable(params: dict[str, Any], *, arm: dict[str, Any], tuning: dict[str, 
     configs = [run_config(tuning["algo"], arm["env"], seed, tuning["conf_file"], overrides, arm.get("env_kwargs"),
                           tuning["backend"]) for seed in seeds]
     trial_dir = Path(folder) / tune.get_context().get_trial_id()
-    if trial_dir.exists():  # a trial that a stopped tuning left unfinished starts again, resumed
+    if trial_dir.exists():  # a trial that a stopped tuning left unfinished starts again from its first step
         shutil.rmtree(trial_dir)
     run_dirs = [trial_dir] if len(seeds) == 1 else [trial_dir / f"seed={seed}" for seed in seeds]
     for run_dir in run_dirs:
