@@ -290,8 +290,9 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
                                                        num_samples=tuning["trials"], max_concurrent_trials=workers),
                            run_config=tune.RunConfig(storage_path=str(folder), name="tune", verbose=0))
     results = tuner.fit()
-    if results.num_terminated + results.num_errors < tuning["trials"]:  # Ray Tune caught Ctrl-C and saved
-        print(f"sb3_vic.tune: stopped: {results.num_terminated + results.num_errors} of {arm_name(arm)}'s "
+    ended = results.num_terminated + results.num_errors
+    if ended < tuning["trials"]:  # Ray Tune caught Ctrl-C and saved
+        print(f"sb3_vic.tune: stopped: {ended} of {arm_name(arm)}'s "
               f"{tuning['trials']} trials ended; the same command resumes its search", file=sys.stderr)
         return None
     trials = []

@@ -110,7 +110,6 @@ def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_a
         run_tuning(changed)
 
 
-
 @pytest.mark.slow
 def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path, capsys):
     """Ctrl-C once the second of three trials has started (one at a time, so the first has ended): no tuned entry,
@@ -148,6 +147,7 @@ def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path,
     for t in trials:  # the restarted one too: a whole run folder, to the steps its record says
         assert np.load(arm / t["trial"] / "evaluations.npz")["timesteps"][-1] == t["env_steps"] > 0
     assert (out / "tuned.yml").exists()
+
 
 @pytest.mark.slow
 def test_a_failed_trial_is_recorded_the_best_comes_from_the_others_and_an_arm_that_only_fails_is_an_error(
