@@ -3,6 +3,7 @@
 import os
 import shutil
 import signal
+import subprocess
 import threading
 import time
 from pathlib import Path
@@ -113,7 +114,8 @@ def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_a
 @pytest.mark.slow
 def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path, capsys):
     """Ctrl-C once the second of three trials has started (one at a time, so the first has ended): no tuned entry,
-    exit 130; the same command keeps the first trial as it was, starts the second again and runs the third."""
+    exit 130; with only what git keeps of it (a later checkout's), the same command keeps the first trial as it
+    was, starts the second again and runs the third."""
     out = tmp_path / "out"
     arm = out / "Hopper-FixedGain-v0"
     path = write(tmp_path, CONFIG.format(out=out).replace("trials: 2", "trials: 3").replace(
@@ -134,6 +136,13 @@ def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path,
     assert stop.value.code == 130
     assert "trials ended; the same command resumes its search" in capsys.readouterr().err
     assert not (out / "tuned.yml").exists()
+    # resume from a clone of its commit: drop what the repository's .gitignore would leave out of the out folder
+    in_repo = {file: Path("sweeps/tuning") / file.relative_to(out) for file in out.rglob("*") if file.is_file()}
+    ignored = subprocess.run(["git", "check-ignore", "--no-index", "--stdin"], cwd=REPO, capture_output=True,
+                             text=True, input="\n".join(map(str, in_repo.values()))).stdout.splitlines()
+    for file in in_repo:
+        if str(in_repo[file]) in ignored:
+            file.unlink()
     first = trial_folders()[0]
     finished = first / "evaluations.npz"
     assert np.load(finished)["timesteps"][-1] == 1200
