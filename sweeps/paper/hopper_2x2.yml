@@ -38,10 +38,16 @@
 # - Also reported per cell, from the report: solved fractions (score >= 100), median first-solved steps, landing
 #   ratio, gain chatter and Fig. 4's shape (knee_kp_before_touchdown, knee_kp_at_push_off; the study's trials
 #   predate these metrics, so their values come from their saved final episodes: variable gain 1.9 and 3.3 Nm/rad).
+# Decided on 2026-12-23 by tune_hopper_2x2.yml's rule, before any trial of this file ran: the tuning CHANGES the
+#   variable-gain entry (best trial 8290e284, 194.5 on seeds 0-1 at 60k, against the study's entry's 87.4; see
+#   sweeps/tuning/hopper_2x2/tuning.md). So conf_file is that tuning's tuned.yml (both ids' entries, the FixedGain
+#   id's from its Kp 10 arm) for every cell, and TD3 with the filter is rerun on SBX groups, not copied from the
+#   study, with action_filter 0.15 in its labels: 120 trials in 24 groups of 5, ~15 h on 2 cores at the groups
+#   check's pace. The study's own cell stays the reference for what the tuning changed (TD3, filter, its entries).
 out: sweeps/results/hopper_2x2
 backend: sbx
 seeds_per_process: 5
-conf_file: sweeps/paper/hopper_study_zoo.yml
+conf_file: sweeps/tuning/hopper_2x2/tuned.yml
 n_timesteps: 150000
 eval_freq: 10000
 eval_episodes: 5
@@ -85,6 +91,18 @@ arms:
     env_kwargs: {kp: 5.0, action_filter: 0.15}
     seeds: [0, 1, 2, 3, 4]
   - env: sb3_vic/Hopper-VariableGain-v0
+    algo: td3
+    env_kwargs: {action_filter: 0.15}
+    seeds: [0, 1, 2, 3, 4]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    algo: td3
+    env_kwargs: {kp: 10.0, action_filter: 0.15}
+    seeds: [0, 1, 2, 3, 4]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    algo: td3
+    env_kwargs: {kp: 5.0, action_filter: 0.15}
+    seeds: [0, 1, 2, 3, 4]
+  - env: sb3_vic/Hopper-VariableGain-v0
     algo: ddpg
     env_kwargs: {action_filter: 1.0}
     seeds: [5, 6, 7, 8, 9]
@@ -118,5 +136,17 @@ arms:
     seeds: [5, 6, 7, 8, 9]
   - env: sb3_vic/Hopper-FixedGain-v0
     algo: ddpg
+    env_kwargs: {kp: 5.0, action_filter: 0.15}
+    seeds: [5, 6, 7, 8, 9]
+  - env: sb3_vic/Hopper-VariableGain-v0
+    algo: td3
+    env_kwargs: {action_filter: 0.15}
+    seeds: [5, 6, 7, 8, 9]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    algo: td3
+    env_kwargs: {kp: 10.0, action_filter: 0.15}
+    seeds: [5, 6, 7, 8, 9]
+  - env: sb3_vic/Hopper-FixedGain-v0
+    algo: td3
     env_kwargs: {kp: 5.0, action_filter: 0.15}
     seeds: [5, 6, 7, 8, 9]
