@@ -136,6 +136,7 @@ def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path,
     assert stop.value.code == 130
     assert "trials ended; the same command resumes its search" in capsys.readouterr().err
     assert not (out / "tuned.yml").exists()
+    first = trial_folders()[0]  # before the deletions below, which change the folders' ctimes
     # resume from a clone of its commit: drop what the repository's .gitignore would leave out of the out folder
     in_repo = {file: Path("sweeps/tuning") / file.relative_to(out) for file in out.rglob("*") if file.is_file()}
     ignored = subprocess.run(["git", "check-ignore", "--no-index", "--stdin"], cwd=REPO, capture_output=True,
@@ -143,7 +144,6 @@ def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path,
     for file in in_repo:
         if str(in_repo[file]) in ignored:
             file.unlink()
-    first = trial_folders()[0]
     finished = first / "evaluations.npz"
     assert np.load(finished)["timesteps"][-1] == 1200
     written = finished.stat().st_mtime_ns
