@@ -141,8 +141,9 @@ def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path,
     in_repo = {file: Path("sweeps/tuning") / file.relative_to(out) for file in out.rglob("*") if file.is_file()}
     ignored = subprocess.run(["git", "check-ignore", "--no-index", "--stdin"], cwd=REPO, capture_output=True,
                              text=True, input="\n".join(map(str, in_repo.values()))).stdout.splitlines()
-    for file in in_repo:
-        if str(in_repo[file]) in ignored:
+    assert any(name.endswith(".zip") for name in ignored)  # git answered: the models stay out
+    for file, name in in_repo.items():
+        if str(name) in ignored:
             file.unlink()
     finished = first / "evaluations.npz"
     assert np.load(finished)["timesteps"][-1] == 1200
