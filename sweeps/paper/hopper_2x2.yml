@@ -44,6 +44,10 @@
 #   id's from its Kp 10 arm) for every cell, and TD3 with the filter is rerun on SBX groups, not copied from the
 #   study, with action_filter 0.15 in its labels: 120 trials in 24 groups of 5, ~15 h on 2 cores at the groups
 #   check's pace. The study's own cell stays the reference for what the tuning changed (TD3, filter, its entries).
+# The Kp 10 arm ended on 2026-12-23, before any trial of this file ran: its best trial 87eb6f26 (learning rate
+#   0.0023, noise 0.34, [128, 128], learning_starts 5000, train_freq 1, gradient_steps -1) scored 225.9 on seeds
+#   0-1 at 60k, against the study's entry's 219.1, so the FixedGain id's entry changes too. Every cell's Kp 5 and
+#   Kp 10 arms run that entry, its variable-gain arms trial 8290e284's (tuned.yml); DDPG and TD3 alike.
 out: sweeps/results/hopper_2x2
 backend: sbx
 seeds_per_process: 5
