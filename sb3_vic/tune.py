@@ -290,7 +290,9 @@ def tune_arm(arm: dict[str, Any], tuning: dict[str, Any], workers: int) -> list[
                                                        num_samples=tuning["trials"], max_concurrent_trials=workers),
                            run_config=tune.RunConfig(storage_path=str(folder), name="tune", verbose=0))
     results = tuner.fit()
-    ended = results.num_terminated + results.num_errors
+    # a trial ended when it failed or Ray Tune marked its last result done (its budget, or ASHA cut it); after
+    # Ctrl-C, Ray Tune also counts the interrupted trials as terminated, so its num_terminated would not tell
+    ended = sum(result.error is not None or bool(result.metrics.get("done")) for result in results)
     if ended < tuning["trials"]:  # Ray Tune caught Ctrl-C and saved
         print(f"sb3_vic.tune: stopped: {ended} of {arm_name(arm)}'s "
               f"{tuning['trials']} trials ended; the same command resumes its search", file=sys.stderr)

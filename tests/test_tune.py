@@ -113,9 +113,9 @@ def test_tuning_two_arms_on_an_equal_budget_writes_entries_train_reads_resumes_a
 
 @pytest.mark.slow
 def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path, capsys):
-    """Ctrl-C once the second of three trials has started (one at a time, so the first has ended): no tuned entry,
-    exit 130; with only what git keeps of it (a later checkout's), the same command keeps the first trial as it
-    was, starts the second again and runs the third."""
+    """Ctrl-C once the last of three trials has started (one at a time, so the others have ended): no tuned entry,
+    exit 130, two of three ended (the interrupted one is not); with only what git keeps of it (a later checkout's),
+    the same command keeps the first trial as it was and starts the last again."""
     out = tmp_path / "out"
     arm = out / "Hopper-FixedGain-v0"
     path = write(tmp_path, CONFIG.format(out=out).replace("trials: 2", "trials: 3").replace(
@@ -124,17 +124,18 @@ def test_a_tuning_stopped_part_way_through_an_arm_resumes_at_the_trial(tmp_path,
     def trial_folders() -> list[Path]:
         return sorted((d for d in arm.glob("*") if d.is_dir() and d.name != "tune"), key=lambda d: d.stat().st_ctime)
 
-    def interrupt_once_the_second_trial_starts() -> None:
+    def interrupt_once_the_last_trial_starts() -> None:
         deadline = time.monotonic() + 600
-        while len(trial_folders()) < 2 and time.monotonic() < deadline:
+        while len(trial_folders()) < 3 and time.monotonic() < deadline:
             time.sleep(0.05)
         os.kill(os.getpid(), signal.SIGINT)
 
-    threading.Thread(target=interrupt_once_the_second_trial_starts, daemon=True).start()
+    threading.Thread(target=interrupt_once_the_last_trial_starts, daemon=True).start()
     with pytest.raises(SystemExit) as stop:
         main([str(path), "--workers", "1"])
     assert stop.value.code == 130
-    assert "trials ended; the same command resumes its search" in capsys.readouterr().err
+    assert ("stopped: 2 of Hopper-FixedGain-v0's 3 trials ended; the same command resumes its search"
+            in capsys.readouterr().err)
     assert not (out / "tuned.yml").exists()
     first = trial_folders()[0]  # before the deletions below, which change the folders' ctimes
     # resume from a clone of its commit: drop what the repository's .gitignore would leave out of the out folder
