@@ -9,10 +9,12 @@ as trials finish, on the machine that trained them. The conditions: the robot's 
 ideal actuator, then one perturbation at a time at growing size: motor strength 0.7-1.0, joint friction 0-2x
 the top of the robot's ``actuator_randomization`` preset (Coulomb and viscous together) and a command delay of
 0-20 ms. Writes ``<sweep>/report/reality_gap.md`` (per arm: the mean over its trials of each condition's solved
-fraction and return), ``reality_gap.png`` (solved fraction against each perturbation's size, one line an arm) and,
-where a parametrisation was trained both with ``actuator=randomized`` and without, the verdicts by the rules of
-``sweeps/paper/{hopper,arm}_randomized*.yml`` (``--margin``: the solved fraction "closing the gap" may lose, one seed
-of the arm's: 0.1 on the hopper's 10 seeds, 0.2 on the arm's 5).
+fraction and task return), ``reality_gap.png`` (solved fraction against each perturbation's size, one line an arm)
+and, where a parametrisation was trained both with ``actuator=randomized`` and without, or with randomisation both
+with the tracking reward and without, the verdicts by the rules of ``sweeps/paper/{hopper,arm}_randomized*.yml``
+(``--margin``: the solved fraction "closing the gap" may lose, one seed of the arm's: 0.1 on the hopper's 10 seeds,
+0.2 on the arm's 5). The task return is the return less the tracking term's own penalty (``term/tracking``), so
+that arms with and without the term compare on the task.
 """
 
 from __future__ import annotations
@@ -81,6 +83,11 @@ def measure(trial: Path) -> dict[str, Any] | None:
     return measured
 
 
+def task_return(mean: dict[str, float]) -> float:
+    """An episode summary's return less the tracking term's own penalty, where the arm has the term."""
+    return mean["return"] - mean.get("term/tracking", 0.0)
+
+
 def write_report(sweep: Path, measured: list[dict[str, Any]], verdict: list[str]) -> None:
     import matplotlib
 
@@ -94,7 +101,7 @@ def write_report(sweep: Path, measured: list[dict[str, Any]], verdict: list[str]
     for arm in arms:
         trials = [m for m in measured if m["arm"] == arm]
         table[arm] = {label: (float(np.mean([t["conditions"][label]["mean"]["solved"] for t in trials])),
-                              float(np.mean([t["conditions"][label]["mean"]["return"] for t in trials])))
+                              float(np.mean([task_return(t["conditions"][label]["mean"]) for t in trials])))
                       for label in labels}
         rows.append(f"| {arm} | {len(trials)} | " + " | ".join(f"{s:.0%} · {r:.0f}" for s, r in table[arm].values())
                     + " |")
@@ -104,7 +111,8 @@ def write_report(sweep: Path, measured: list[dict[str, Any]], verdict: list[str]
         f"# The reality gap of {sweep}'s final models", "",
         f"`python benchmarks/robustness.py {sweep}`: each trial's final model on evaluation seeds "
         f"{SEEDS[0]}-{SEEDS[-1]} under each condition; per arm, the mean over its trials of the fraction of "
-        "episodes solved (the robot's solved criteria) · the mean return.", "", *rows, "", *verdict]))
+        "episodes solved (the robot's solved criteria) · the mean task return (the return less the tracking term's "
+        "penalty).", "", *rows, "", *verdict]))
     axes_of = (("strength", STRENGTHS, "motor strength"),
                ("friction", FRICTION_SCALES, "friction (x the preset's top)"),
                ("delay", DELAYS_MS, "command delay (ms)"))
@@ -133,7 +141,10 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     the ideal one trained without, minus ``margin``, and P(with > without) on the mean return over the robot's
     reality-gap conditions (every condition but the ideal one and the size sweeps) has a 95 % CI above 0.5.
     "Cost": P(without > with) on the ideal return, claimed where its CI lies above 0.5. "Degrades least":
-    P(a smaller drop from ideal to "all of them") between parametrisations, trained with randomisation."""
+    P(a smaller drop from ideal to "all of them") between parametrisations, trained with randomisation. "The
+    tracking term helps" a parametrisation trained with randomisation: with the term, P(a smaller drop) has a 95 % CI
+    above 0.5 and the fraction solved under "all of them" is at least the one without the term, minus ``margin``.
+    Every return here is the task return."""
     from sb3_vic.report import improvement_probabilities
 
     labels = list(measured[0]["conditions"])
@@ -149,7 +160,7 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
         return float(np.mean([t["conditions"][label]["mean"]["solved"] >= SOLVED_EPISODES for t in trials]))
 
     def returns(trials: list[dict[str, Any]], chosen: list[str]) -> np.ndarray:
-        return np.array([np.mean([t["conditions"][label]["mean"]["return"] for label in chosen]) for t in trials])
+        return np.array([np.mean([task_return(t["conditions"][label]["mean"]) for label in chosen]) for t in trials])
 
     def probability(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
         found = improvement_probabilities({"x": x, "y": y})[0]
@@ -181,6 +192,21 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
         p, low, high = probability(-drops[x], -drops[y])
         lines.append(f"- {x} (mean drop {drops[x].mean():.1f}) against {y} ({drops[y].mean():.1f}): "
                      f"P(a smaller drop) = {p:.2f} [{low:.2f}, {high:.2f}]")
+    tracked = [(name, name.replace("-Tracking-", "-")) for name in drops if "-Tracking-" in name]
+    if any(base in drops for _, base in tracked):
+        lines += ["", f"The tracking term, trained with randomisation: the drop in task return from ideal to "
+                  f"\"{everything}\" with the term against without it", ""]
+    for name, base in tracked:
+        if base not in drops:
+            continue
+        with_term = by_parametrisation[name]["with"]
+        without_term = by_parametrisation[base]["with"]
+        p, low, high = probability(-drops[name], -drops[base])
+        helps = low > 0.5 and solved(with_term, everything) >= solved(without_term, everything) - margin
+        lines.append(f"- {name} ({len(with_term)} trials, mean drop {drops[name].mean():.1f}, solved under "
+                     f"{everything} {solved(with_term, everything):.0%}) against {base} ({len(without_term)}, "
+                     f"{drops[base].mean():.1f}, {solved(without_term, everything):.0%}): P(a smaller drop with the "
+                     f"term) = {p:.2f} [{low:.2f}, {high:.2f}]; helps: {'yes' if helps else 'not shown'}")
     return lines + [""]
 
 

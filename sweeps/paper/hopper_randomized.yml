@@ -10,7 +10,8 @@
 # trials rerun, because the study kept no models and the reality gap needs them; their scores must equal the
 # study's (the same seeds, a deterministic training), which the report checks by eye against hopper_study.
 # Trials run seed by seed (four arms at seed 0, then at seed 1, ...) so that a sweep cut short stays balanced.
-# 40 trials of 150k TD3 steps: about 25 min each here, two side by side (about 8.5 h in all).
+# 40 trials of 150k TD3 steps: about 25 min each here, two side by side (about 8.5 h in all); the extension's 20
+# below, about 4 h more.
 # Rules, written on 2026-12-18 before any trial ran:
 # - Each finished trial's final model (the one its final metrics score) is evaluated by benchmarks/robustness.py on the reality gap's conditions
 #   (evaluate --reality-gap: ideal, delay 1 ms, delay 4 ms, motor 80 %, friction, all of them) with evaluation
@@ -26,6 +27,16 @@
 # - At fewer than 10 seeds an arm the verdicts are written as provisional, with the seeds they used.
 # - The tracking term (the paper's argument for its hardware) is a later extension of the same file: the
 #   -Tracking ids with randomisation, seeds 0-9, after these 40 trials.
+# The extension's rules, written on 2026-12-24 before any of its trials ran (the 40 above had 34 done):
+# - Its 20 trials: Hopper-VariableGain-Tracking-v0 and Hopper-FixedGain-Tracking-v0 at Kp 10, both with
+#   actuator: randomized, seeds 0-9, the study's entries for the tracking ids (their base ids'), 150k steps, run
+#   seed by seed after the 40. They are compared with the same parametrisation trained with randomisation and
+#   without the term (the arms above), because the paper's argument is about a policy that meets a robot.
+# - Every return in these verdicts is the task return: the return less the term's own penalty (term/tracking),
+#   so that arms with and without the term are scored on the same task.
+# - "The tracking term helps" a parametrisation: with the term, its drop in task return from ideal to "all of
+#   them" is smaller, P(a smaller drop) with a 95 % CI above 0.5, and its solved fraction under "all of them" is
+#   at least the one without the term, minus 0.1. Below 10 seeds an arm, provisional.
 out: sweeps/results/hopper_randomized
 algo: td3
 conf_file: sweeps/paper/hopper_study_zoo.yml
@@ -144,4 +155,64 @@ arms:
     seeds: [9]
   - env: sb3_vic/Hopper-FixedGain-v0
     env_kwargs: {kp: 10.0}
+    seeds: [9]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [0]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [0]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [1]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [1]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [2]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [2]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [3]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [3]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [4]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [4]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [5]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [5]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [6]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [6]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [7]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [7]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [8]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
+    seeds: [8]
+  - env: sb3_vic/Hopper-VariableGain-Tracking-v0
+    env_kwargs: {actuator: randomized}
+    seeds: [9]
+  - env: sb3_vic/Hopper-FixedGain-Tracking-v0
+    env_kwargs: {kp: 10.0, actuator: randomized}
     seeds: [9]
