@@ -193,12 +193,11 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
         lines.append(f"- {x} (mean drop {drops[x].mean():.1f}) against {y} ({drops[y].mean():.1f}): "
                      f"P(a smaller drop) = {p:.2f} [{low:.2f}, {high:.2f}]")
     tracked = [(name, name.replace("-Tracking-", "-")) for name in drops if "-Tracking-" in name]
-    if any(base in drops for _, base in tracked):
+    tracked = [(name, base) for name, base in tracked if base in drops]
+    if tracked:
         lines += ["", f"The tracking term, trained with randomisation: the drop in task return from ideal to "
                   f"\"{everything}\" with the term against without it", ""]
     for name, base in tracked:
-        if base not in drops:
-            continue
         with_term = by_parametrisation[name]["with"]
         without_term = by_parametrisation[base]["with"]
         p, low, high = probability(-drops[name], -drops[base])
