@@ -186,8 +186,8 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
                      f"{solved(without, 'ideal'):.0%} | {gap_p:.2f} [{gap_low:.2f}, {gap_high:.2f}] | "
                      f"{'yes' if closes else 'not shown'} | {cost_p:.2f} [{cost_low:.2f}, {cost_high:.2f}] | "
                      f"{'yes' if cost_low > 0.5 else 'not shown'} |")
-    lines += ["", f"Degrades least, trained with randomisation: the drop in mean task return from ideal to \"{everything}\"",
-              ""]
+    lines += ["", "Degrades least, trained with randomisation: the drop in mean task return from ideal to "
+              f"\"{everything}\"", ""]
     for x, y in ((x, y) for i, x in enumerate(drops) for y in list(drops)[i + 1:]):
         p, low, high = probability(-drops[x], -drops[y])
         lines.append(f"- {x} (mean drop {drops[x].mean():.1f}) against {y} ({drops[y].mean():.1f}): "
