@@ -207,3 +207,113 @@ arms:
     kp: 10.0
   seeds:
   - 9
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 0
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 0
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 1
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 1
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 2
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 2
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 3
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 3
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 4
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 4
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 5
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 5
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 6
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 6
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 7
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 7
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 8
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 8
+- env: sb3_vic/Hopper-VariableGain-Tracking-v0
+  env_kwargs:
+    actuator: randomized
+  seeds:
+  - 9
+- env: sb3_vic/Hopper-FixedGain-Tracking-v0
+  env_kwargs:
+    kp: 10.0
+    actuator: randomized
+  seeds:
+  - 9
