@@ -141,7 +141,8 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     the ideal one trained without, minus ``margin``, and P(with > without) on the mean return over the robot's
     reality-gap conditions (every condition but the ideal one and the size sweeps) has a 95 % CI above 0.5.
     "Cost": P(without > with) on the ideal return, claimed where its CI lies above 0.5. "Degrades least":
-    P(a smaller drop from ideal to "all of them") between parametrisations, trained with randomisation. "The
+    P(a smaller drop from ideal to "all of them") between parametrisations that share the tracking setting, trained
+    with randomisation. "The
     tracking term helps" a parametrisation trained with randomisation: with the term, P(a smaller drop) has a 95 % CI
     above 0.5 and the fraction solved under "all of them" is at least the one without the term, minus ``margin``.
     Every return here is the task return."""
@@ -186,9 +187,11 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
                      f"{solved(without, 'ideal'):.0%} | {gap_p:.2f} [{gap_low:.2f}, {gap_high:.2f}] | "
                      f"{'yes' if closes else 'not shown'} | {cost_p:.2f} [{cost_low:.2f}, {cost_high:.2f}] | "
                      f"{'yes' if cost_low > 0.5 else 'not shown'} |")
-    lines += ["", "Degrades least, trained with randomisation: the drop in mean task return from ideal to "
-              f"\"{everything}\"", ""]
-    for x, y in ((x, y) for i, x in enumerate(drops) for y in list(drops)[i + 1:]):
+    lines += ["", "Degrades least, trained with randomisation, between parametrisations that share the tracking "
+              f"setting: the drop in mean task return from ideal to \"{everything}\"", ""]
+    pairs = [(x, y) for i, x in enumerate(drops) for y in list(drops)[i + 1:]
+             if ("-Tracking-" in x) == ("-Tracking-" in y)]
+    for x, y in pairs:
         p, low, high = probability(-drops[x], -drops[y])
         lines.append(f"- {x} (mean drop {drops[x].mean():.1f}) against {y} ({drops[y].mean():.1f}): "
                      f"P(a smaller drop) = {p:.2f} [{low:.2f}, {high:.2f}]")
@@ -203,9 +206,10 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
         p, low, high = probability(-drops[name], -drops[base])
         helps = low > 0.5 and solved(with_term, everything) >= solved(without_term, everything) - margin
         lines.append(f"- {name} ({len(with_term)} trials, mean drop {drops[name].mean():.1f}, solved under "
-                     f"{everything} {solved(with_term, everything):.0%}) against {base} ({len(without_term)}, "
-                     f"{drops[base].mean():.1f}, {solved(without_term, everything):.0%}): P(a smaller drop with the "
-                     f"term) = {p:.2f} [{low:.2f}, {high:.2f}]; helps: {'yes' if helps else 'not shown'}")
+                     f"{everything}: {solved(with_term, everything):.0%} of trials) against {base} "
+                     f"({len(without_term)}, {drops[base].mean():.1f}, {solved(without_term, everything):.0%}): "
+                     f"P(a smaller drop with the term) = {p:.2f} [{low:.2f}, {high:.2f}]; "
+                     f"helps: {'yes' if helps else 'not shown'}")
     return lines + [""]
 
 

@@ -38,4 +38,16 @@ def test_the_tracking_verdict_compares_task_returns_without_the_terms_own_penalt
     assert "mean drop 5.0" in line and "P(a smaller drop with the term) = 1.00" in line and line.endswith("yes")
     unsolved = [record(tracking, s, 190 + s, 185 + s, solved=0.6, penalty=(-40.0, -80.0)) for s in range(5)]
     line = tracking_line(measured[:5] + unsolved)
-    assert "solved under all of them (delay 2 ms) 0%" in line and line.endswith("not shown")
+    assert "solved under all of them (delay 2 ms): 0% of trials" in line and line.endswith("not shown")
+
+
+def test_degrades_least_pairs_only_parametrisations_that_share_the_tracking_setting(tmp_path):
+    """Variable gain and Kp 10 are compared without the term and with it, never across it."""
+    arms = [f"td3 Hopper-{name}-v0 actuator=randomized{gain}" for name, gain in
+            (("FixedGain", " kp=10.0"), ("VariableGain", ""), ("FixedGain-Tracking", " kp=10.0"),
+             ("VariableGain-Tracking", ""))]
+    measured = [record(arm, s, 200 + s, 180 + s) for arm in arms for s in range(3)]
+    pairs = [line for line in verdicts(tmp_path, measured, 0.1) if "P(a smaller drop) =" in line]
+    assert len(pairs) == 2
+    for line in pairs:
+        assert line.count("-Tracking-") in (0, 2), line
