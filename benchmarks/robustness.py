@@ -142,9 +142,9 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     reality-gap conditions (every condition but the ideal one and the size sweeps) has a 95 % CI above 0.5.
     "Cost": P(without > with) on the ideal return, claimed where its CI lies above 0.5. "Degrades least":
     P(a smaller drop from ideal to "all of them") between parametrisations that share the tracking setting, trained
-    with randomisation. "The
-    tracking term helps" a parametrisation trained with randomisation: with the term, P(a smaller drop) has a 95 % CI
-    above 0.5 and the fraction solved under "all of them" is at least the one without the term, minus ``margin``.
+    with randomisation. "The tracking term helps" a parametrisation trained with randomisation: with the term,
+    P(a smaller drop) has a 95 % CI above 0.5 and the fraction of trials solved under "all of them" is at least the
+    one without the term, minus ``margin``.
     Every return here is the task return."""
     from sb3_vic.report import improvement_probabilities
 
