@@ -31,6 +31,7 @@ STRENGTHS = (0.7, 0.8, 0.9, 1.0)
 FRICTION_SCALES = (0.0, 0.5, 1.0, 2.0)
 DELAYS_MS = (0, 5, 10, 20)
 RANDOMIZED = "actuator=randomized"  # the arm-label word of a trial trained under the randomisation preset
+TRACKING = "-Tracking-"  # the part of an env id, and so of an arm label, that adds the tracking reward
 SOLVED_EPISODES = 0.8  # a trial is solved under a condition when 4 of its 5 episodes are
 
 
@@ -190,12 +191,12 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     lines += ["", "Degrades least, trained with randomisation, between parametrisations that share the tracking "
               f"setting: the drop in mean task return from ideal to \"{everything}\"", ""]
     pairs = [(x, y) for i, x in enumerate(drops) for y in list(drops)[i + 1:]
-             if ("-Tracking-" in x) == ("-Tracking-" in y)]
+             if (TRACKING in x) == (TRACKING in y)]
     for x, y in pairs:
         p, low, high = probability(-drops[x], -drops[y])
         lines.append(f"- {x} (mean drop {drops[x].mean():.1f}) against {y} ({drops[y].mean():.1f}): "
                      f"P(a smaller drop) = {p:.2f} [{low:.2f}, {high:.2f}]")
-    tracked = [(name, name.replace("-Tracking-", "-")) for name in drops if "-Tracking-" in name]
+    tracked = [(name, name.replace(TRACKING, "-")) for name in drops if TRACKING in name]
     tracked = [(name, base) for name, base in tracked if base in drops]
     if tracked:
         lines += ["", f"The tracking term, trained with randomisation: the drop in task return from ideal to "
