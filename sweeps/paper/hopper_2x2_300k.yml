@@ -8,7 +8,7 @@
 # A cell read later and found not flat appends its two arms here, with the date, before they run.
 #   python -m sb3_vic.sweep sweeps/paper/hopper_2x2_300k.yml --max-workers 2
 #   python -m sb3_vic.report sweeps/results/hopper_2x2_300k --solved 200
-# Two groups of 5 seeds side by side: ~100-120 min (a 150k group takes 48-53 min, and the replay grows).
+# Four groups of 5 seeds, two side by side: ~3.5-4 h (a 150k group takes 48-53 min, and the replay grows).
 out: sweeps/results/hopper_2x2_300k
 backend: sbx
 seeds_per_process: 5
@@ -25,3 +25,13 @@ arms:
   - env: sb3_vic/Hopper-FixedGain-v0
     algo: ddpg
     env_kwargs: {kp: 5.0, action_filter: 1.0}
+  # Appended on 2026-12-24, after the DDPG-with-the-filter cell reached its 10 seeds and before any trial of this
+  # file ran: its variable gain is not flat at 150k (+11.4 %; its best fixed gain, Kp 10, 214.0 against Kp 5's
+  # 213.7, is +0.8 %), so the cell reads provisional and these two arms train at 300k on seeds 0-4; that cell's
+  # verdict at 300k comes from P(variable > Kp 10) on them.
+  - env: sb3_vic/Hopper-VariableGain-v0
+    algo: ddpg
+    env_kwargs: {action_filter: 0.15}
+  - env: sb3_vic/Hopper-FixedGain-v0
+    algo: ddpg
+    env_kwargs: {kp: 10.0, action_filter: 0.15}
