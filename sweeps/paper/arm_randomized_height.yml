@@ -28,18 +28,48 @@
 # same): seeds_per_process 5 -> 2, and the cost above was the benchmark's rate, not a study's. Measured on the KUKA
 # height panel the same day: a group of 5 SAC seeds reached 70k of 300k steps in 62 minutes beside another group
 # (~4.5 h, longer than a sitting, which then loses it); a group of 2 reached 170k in those 62 minutes (~1.8 h).
+# Grouping and order changed on 2026-12-24, before any trial ran (execution settings; the trials, arms and rules are the
+# same): seeds_per_process 2 -> 1, and the arms are listed once per seed so that they run seed by seed (six arms at
+# seed 0, then at seed 1, ...) and a sweep cut short stays balanced. Why one seed a process: the arms trained without
+# randomisation must equal the height panel's trials, which trained seeds 0-4 one seed a process, and a seed trained
+# in a group is another sample of the same training, not a copy (docs/training.md, "Many seeds in one process"); and
+# on this machine the panel's single trials took 1163-1659 s two side by side, against about 1.8 h for a group of 2
+# measured on 2026-12-19, so a sitting of 3 h finishes and commits single trials and would lose a group of 2.
 out: sweeps/results/arm_randomized_height
 algo: sac
 backend: sbx
 n_timesteps: 300000
-seeds: [0, 1, 2, 3, 4]
+seeds: [0, 1, 2, 3, 4]  # every arm names its seed below
 eval_freq: 10000
 eval_episodes: 5
-seeds_per_process: 2
 arms:
-  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: {actuator: randomized, circle: {per_seed: [0, 1, 2, 3, 4, 5]}}}
-  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {actuator: randomized, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]], circle: {per_seed: [0, 1, 2, 3, 4, 5]}}}
-  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}}
-  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]], circle: {per_seed: [0, 1, 2, 3, 4, 5]}}}
-  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: {actuator: randomized, circle: {per_seed: [0, 1, 2, 3, 4, 5]}}}
-  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: {<<: &circles {circle: {per_seed: [0, 1, 2, 3, 4, 5]}}, actuator: randomized}, seeds: [0]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: &soft_fixed_gain {<<: *circles, kp: [[90.0, 90.0, 45.0, 45.0, 15.0, 9.0, 3.0]]}, actuator: randomized}, seeds: [0]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [0]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [0]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [0]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [0]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [1]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *soft_fixed_gain, actuator: randomized}, seeds: [1]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [1]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [1]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [1]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [1]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [2]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *soft_fixed_gain, actuator: randomized}, seeds: [2]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [2]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [2]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [2]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [2]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [3]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *soft_fixed_gain, actuator: randomized}, seeds: [3]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [3]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [3]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [3]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [3]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [4]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: {<<: *soft_fixed_gain, actuator: randomized}, seeds: [4]}
+  - {env: sb3_vic/KukaCircleHeight-VariableGain-v0, env_kwargs: *circles, seeds: [4]}
+  - {env: sb3_vic/KukaCircleHeight-FixedGain-v0, env_kwargs: *soft_fixed_gain, seeds: [4]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: {<<: *circles, actuator: randomized}, seeds: [4]}
+  - {env: sb3_vic/KukaCircleHeight-Torque-v0, env_kwargs: *circles, seeds: [4]}
