@@ -27,6 +27,24 @@ def test_kuka_rollouts_are_bit_for_bit_those_recorded_before_the_generic_arm_tas
         assert now == then
 
 
+def test_variable_gain_rollouts_have_the_same_bits_with_and_without_numpys_simd_kernels():
+    """NumPy's AVX-512 kernels round ``**``, ``exp`` and ``log`` differently from the C library, which once made
+    one seed train differently on two machines of one kind; the envs use the C library's, so turning off every
+    NumPy kernel beyond its baseline changes no bit of a variable-gain rollout, on the arm or the hopper."""
+    import os
+    import subprocess
+    import sys
+
+    from numpy._core._multiarray_umath import __cpu_dispatch__  # the kernels NumPy picks by CPU
+
+    script = ("import json, sys; sys.path.insert(0, 'benchmarks'); from arm_reference import rollout; print(json.dumps("
+              "[rollout(i) for i in ('sb3_vic/KukaCircleHeight-VariableGain-v0', 'sb3_vic/Hopper-VariableGain-v0')]))")
+    runs = [subprocess.run([sys.executable, "-c", script], cwd=Path(__file__).parents[1], env={**os.environ, **extra},
+                           capture_output=True, text=True, check=True).stdout
+            for extra in ({}, {"NPY_DISABLE_CPU_FEATURES": " ".join(__cpu_dispatch__)})]
+    assert runs[0] == runs[1]
+
+
 def test_the_scripted_returns_are_bit_for_bit_those_recorded_before_the_generic_arm_task():
     from sb3_vic.scripted import run_episode
 

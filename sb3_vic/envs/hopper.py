@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import itertools
+import math
 from importlib import resources
 from typing import Any
 
@@ -54,7 +55,7 @@ def height_kernel(h: float) -> float:
     if h < STRETCHED_HEIGHT:
         return KERNEL_GROUND[0] + (KERNEL_GROUND[1] - KERNEL_GROUND[0]) * max(h, 0.0) / STRETCHED_HEIGHT
     u = (KERNEL_TOP - min(h, KERNEL_TOP)) / (KERNEL_TOP - STRETCHED_HEIGHT)  # 1 at the stretched height, 0 at the top
-    rise = (np.exp(KERNEL_CURVE * u) - 1.0) / (np.exp(KERNEL_CURVE) - 1.0)
+    rise = (math.exp(KERNEL_CURVE * u) - 1.0) / (math.exp(KERNEL_CURVE) - 1.0)  # libm: the same bits on every CPU
     return float(KERNEL_AIR[1] - rise * (KERNEL_AIR[1] - KERNEL_AIR[0]))
 
 

@@ -30,6 +30,7 @@ observation, so that the policy sees the command it is moving from; without it t
 
 from __future__ import annotations
 
+import math
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -327,18 +328,31 @@ def gain_range(name: str, value: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 def mapped_gain(a: np.ndarray, low: np.ndarray, high: np.ndarray, scale: str) -> np.ndarray:
     """Gains for actions ``a`` in ``[-1, 1]``: ``low * (high / low) ** u`` (``"log"``) or linear,
-    ``u = (a + 1) / 2``."""
+    ``u = (a + 1) / 2``. The power is the C library's, element by element: NumPy's AVX-512 kernels
+    round ``**``, ``exp`` and ``log`` differently, so a seed would step differently on CPUs with and
+    without AVX-512."""
     u = 0.5 * (np.asarray(a) + 1.0)
     if scale == "log":
-        return low * (high / low) ** u
+        return low * libm(math.pow, high / low, u)
     return low + u * (high - low)
 
 
 def gain_action(gain: np.ndarray, low: np.ndarray, high: np.ndarray, scale: str) -> np.ndarray:
     """The inverse of :func:`mapped_gain`, clipped to ``[-1, 1]``."""
     gain = np.clip(gain, low, high)
-    u = np.log(gain / low) / np.log(high / low) if scale == "log" else (gain - low) / (high - low)
+    if scale == "log":
+        u = libm(math.log, gain / low) / libm(math.log, high / low)
+    else:
+        u = (gain - low) / (high - low)
     return 2.0 * u - 1.0
+
+
+def libm(function: Any, *arrays: np.ndarray) -> np.ndarray:
+    """``function`` (one of :mod:`math`'s) applied element by element to the broadcast ``arrays``,
+    as a float64 array of their shape: the same bits on every CPU."""
+    broadcast = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in arrays))
+    flat = [function(*values) for values in zip(*(x.ravel().tolist() for x in broadcast))]
+    return np.array(flat, dtype=np.float64).reshape(broadcast[0].shape)
 
 
 def per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
