@@ -146,7 +146,8 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     with randomisation. "The tracking term helps" a parametrisation trained with randomisation: with the term,
     P(a smaller drop) has a 95 % CI above 0.5 and the fraction of trials solved under "all of them" is at least the
     one without the term, minus ``margin``.
-    Every return here is the task return."""
+    Every return here is the task return. A probability needs 2 trials a side: over one, rliable's bootstrap has no
+    spread, so its "[1.00, 1.00]" is no interval, and the line says "not read" instead of a verdict."""
     from sb3_vic.report import improvement_probabilities
 
     labels = list(measured[0]["conditions"])
@@ -164,9 +165,19 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     def returns(trials: list[dict[str, Any]], chosen: list[str]) -> np.ndarray:
         return np.array([np.mean([task_return(t["conditions"][label]["mean"]) for label in chosen]) for t in trials])
 
-    def probability(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
+    def probability(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float] | None:
+        """P(x > y) and its 95 % CI; None with fewer than 2 trials a side."""
+        if min(len(x), len(y)) < 2:
+            return None
         found = improvement_probabilities({"x": x, "y": y})[0]
         return found["probability"], *found["ci"]
+
+    def shown(found: tuple[float, float, float] | None) -> str:
+        return "not read (1 trial)" if found is None else f"{found[0]:.2f} [{found[1]:.2f}, {found[2]:.2f}]"
+
+    def verdict(found: tuple[float, float, float] | None, also: bool = True) -> str:
+        """"yes" where the CI lies above 0.5 and ``also`` holds, "not read" without a probability."""
+        return "not read" if found is None else "yes" if found[1] > 0.5 and also else "not shown"
 
     lines = ["## Verdicts by the sweep file's rules", "",
              f"`python benchmarks/robustness.py {sweep} --margin {margin}`; a trial is solved under a condition when "
@@ -181,21 +192,19 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
             drops[name] = returns(with_, ["ideal"]) - returns(with_, [everything])
         if not (with_ and without):
             continue
-        gap_p, gap_low, gap_high = probability(returns(with_, gaps), returns(without, gaps))
-        cost_p, cost_low, cost_high = probability(returns(without, ["ideal"]), returns(with_, ["ideal"]))
-        closes = solved(with_, everything) >= solved(without, "ideal") - margin and gap_low > 0.5
+        gap = probability(returns(with_, gaps), returns(without, gaps))
+        cost = probability(returns(without, ["ideal"]), returns(with_, ["ideal"]))
+        solved_enough = solved(with_, everything) >= solved(without, "ideal") - margin
         lines.append(f"| {name} | {len(with_)} · {len(without)} | {solved(with_, everything):.0%} | "
-                     f"{solved(without, 'ideal'):.0%} | {gap_p:.2f} [{gap_low:.2f}, {gap_high:.2f}] | "
-                     f"{'yes' if closes else 'not shown'} | {cost_p:.2f} [{cost_low:.2f}, {cost_high:.2f}] | "
-                     f"{'yes' if cost_low > 0.5 else 'not shown'} |")
+                     f"{solved(without, 'ideal'):.0%} | {shown(gap)} | {verdict(gap, solved_enough)} | "
+                     f"{shown(cost)} | {verdict(cost)} |")
     lines += ["", "Degrades least, trained with randomisation, between parametrisations that share the tracking "
               f"setting: the drop in mean task return from ideal to \"{everything}\"", ""]
     pairs = [(x, y) for i, x in enumerate(drops) for y in list(drops)[i + 1:]
              if (TRACKING in x) == (TRACKING in y)]
     for x, y in pairs:
-        p, low, high = probability(-drops[x], -drops[y])
         lines.append(f"- {x} (mean drop {drops[x].mean():.1f}) against {y} ({drops[y].mean():.1f}): "
-                     f"P(a smaller drop) = {p:.2f} [{low:.2f}, {high:.2f}]")
+                     f"P(a smaller drop) = {shown(probability(-drops[x], -drops[y]))}")
     tracked = [(name, name.replace(TRACKING, "-")) for name in drops if TRACKING in name]
     tracked = [(name, base) for name, base in tracked if base in drops]
     if tracked:
@@ -204,13 +213,13 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     for name, base in tracked:
         with_term = by_parametrisation[name]["with"]
         without_term = by_parametrisation[base]["with"]
-        p, low, high = probability(-drops[name], -drops[base])
-        helps = low > 0.5 and solved(with_term, everything) >= solved(without_term, everything) - margin
+        smaller = probability(-drops[name], -drops[base])
+        solved_enough = solved(with_term, everything) >= solved(without_term, everything) - margin
         lines.append(f"- {name} ({len(with_term)} trials, mean drop {drops[name].mean():.1f}, solved under "
                      f"{everything}: {solved(with_term, everything):.0%} of trials) against {base} "
                      f"({len(without_term)}, {drops[base].mean():.1f}, {solved(without_term, everything):.0%}): "
-                     f"P(a smaller drop with the term) = {p:.2f} [{low:.2f}, {high:.2f}]; "
-                     f"helps: {'yes' if helps else 'not shown'}")
+                     f"P(a smaller drop with the term) = {shown(smaller)}; "
+                     f"helps: {verdict(smaller, solved_enough)}")
     return lines + [""]
 
 

@@ -51,3 +51,15 @@ def test_degrades_least_pairs_only_parametrisations_that_share_the_tracking_sett
     assert len(pairs) == 2
     for line in pairs:
         assert line.count("-Tracking-") in (0, 2), line
+
+
+def test_one_trial_a_side_gives_no_verdict(tmp_path):
+    """A bootstrap over one trial has no spread: its "[1.00, 1.00]" must not become a "yes"."""
+    with_, without = "sac KukaCircleHeight-VariableGain-v0 actuator=randomized", "sac KukaCircleHeight-VariableGain-v0"
+    (row,) = [line for line in verdicts(tmp_path, [record(with_, 0, 300, 290), record(without, 0, 400, 100)], 0.2)
+              if line.startswith("| sac")]
+    assert row.count("not read") == 4 and "yes" not in row
+    (row,) = [line for line in verdicts(tmp_path, [record(with_, s, 300 + s, 290 + s) for s in range(3)]
+                                        + [record(without, s, 400 + s, 100 + s) for s in range(3)], 0.2)
+              if line.startswith("| sac")]
+    assert row.endswith("| 1.00 [1.00, 1.00] | yes | 1.00 [1.00, 1.00] | yes |")
