@@ -31,6 +31,7 @@ observation, so that the policy sees the command it is moving from; without it t
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -347,7 +348,7 @@ def gain_action(gain: np.ndarray, low: np.ndarray, high: np.ndarray, scale: str)
     return 2.0 * u - 1.0
 
 
-def libm(function: Any, *arrays: np.ndarray) -> np.ndarray:
+def libm(function: Callable[..., float], *arrays: np.ndarray) -> np.ndarray:
     """``function`` (one of :mod:`math`'s) applied element by element to the broadcast ``arrays``,
     as a float64 array of their shape: the same bits on every CPU."""
     broadcast = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in arrays))
