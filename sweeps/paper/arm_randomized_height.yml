@@ -35,6 +35,10 @@
 # in a group is another sample of the same training, not a copy (docs/training.md, "Many seeds in one process"); and
 # on this machine the panel's single trials took 1163-1659 s two side by side, against about 1.8 h for a group of 2
 # measured on 2026-12-19, so a sitting of 3 h finishes and commits single trials and would lose a group of 2.
+# Found on 2026-12-25, after the first trials (the rules unchanged): the arms trained without randomisation do not
+# equal the height panel's trials, with the same configs (variable gain seed 0 evaluates -246 at 10k steps against the
+# panel's -1200, fixed gain -531 against -74; the panel ran on sb3_vic 0.1.0 and older wheels). They are fresh
+# samples, on the same code and machine as the arms with randomisation, which is what the rules compare.
 out: sweeps/results/arm_randomized_height
 algo: sac
 backend: sbx
