@@ -35,8 +35,10 @@ def test_variable_gain_rollouts_have_the_same_bits_with_and_without_numpys_simd_
     import subprocess
     import sys
 
-    from numpy._core._multiarray_umath import __cpu_dispatch__  # the kernels NumPy picks by CPU
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__  # the kernels NumPy picks by CPU
 
+    if not any(__cpu_features__.get(feature) for feature in __cpu_dispatch__):
+        pytest.skip("this CPU runs only NumPy's baseline kernels: nothing to turn off")
     script = ("import json, sys; sys.path.insert(0, 'benchmarks'); from arm_reference import rollout; print(json.dumps("
               "[rollout(i) for i in ('sb3_vic/KukaCircleHeight-VariableGain-v0', 'sb3_vic/Hopper-VariableGain-v0')]))")
     runs = [subprocess.run([sys.executable, "-c", script], cwd=Path(__file__).parents[1], env={**os.environ, **extra},
