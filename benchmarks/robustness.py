@@ -148,7 +148,8 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     one without the term, minus ``margin``.
     Every return here is the task return. A probability needs 2 trials a side: over one, rliable's bootstrap has no
     spread, so its "[1.00, 1.00]" is no interval, and the line says "not read" instead of a verdict."""
-    from sb3_vic.report import improvement_probabilities
+    from sb3_vic.report import PROBABILITY_STEP, improvement_probabilities, pair_interval
+    from sb3_vic.statistics import Interval
 
     labels = list(measured[0]["conditions"])
     swept = {label for sizes in SIZES.values() for label in sizes}
@@ -165,19 +166,18 @@ def verdicts(sweep: Path, measured: list[dict[str, Any]], margin: float) -> list
     def returns(trials: list[dict[str, Any]], chosen: list[str]) -> np.ndarray:
         return np.array([np.mean([task_return(t["conditions"][label]["mean"]) for label in chosen]) for t in trials])
 
-    def probability(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float] | None:
-        """P(x > y) and its 95 % CI; None with fewer than 2 trials a side."""
+    def probability(x: np.ndarray, y: np.ndarray) -> Interval | None:
+        """P(x > y) and its 95 % interval; None with fewer than 2 trials a side."""
         if min(len(x), len(y)) < 2:
             return None
-        found = improvement_probabilities({"x": x, "y": y})[0]
-        return found["probability"], *found["ci"]
+        return pair_interval(improvement_probabilities({"x": x, "y": y})[0])
 
-    def shown(found: tuple[float, float, float] | None) -> str:
-        return "not read (1 trial)" if found is None else f"{found[0]:.2f} [{found[1]:.2f}, {found[2]:.2f}]"
+    def shown(found: Interval | None) -> str:
+        return "not read (1 trial)" if found is None else found.format(PROBABILITY_STEP)
 
-    def verdict(found: tuple[float, float, float] | None, also: bool = True) -> str:
+    def verdict(found: Interval | None, also: bool = True) -> str:
         """"yes" where the CI lies above 0.5 and ``also`` holds, "not read" without a probability."""
-        return "not read" if found is None else "yes" if found[1] > 0.5 and also else "not shown"
+        return "not read" if found is None else "yes" if found.low > 0.5 and also else "not shown"
 
     lines = ["## Verdicts by the sweep file's rules", "",
              f"`python benchmarks/robustness.py {sweep} --margin {margin}`; a trial is solved under a condition when "

@@ -13,9 +13,15 @@ import argparse
 from pathlib import Path
 
 import numpy as np
-from rliable import metrics
 
-from sb3_vic.report import improvement_probabilities, interval_estimates, load_trials
+from sb3_vic.report import (
+    PROBABILITY_STEP,
+    SCORE_STEP,
+    improvement_probabilities,
+    interval_estimates,
+    load_trials,
+    pair_interval,
+)
 
 
 def main() -> None:
@@ -29,14 +35,11 @@ def main() -> None:
         if any(len(scores) == 0 for scores in finals.values()):
             print(f"{arm}: no trials on one side of seed {args.below}")
             continue
-        means, cis = interval_estimates(finals, metrics.aggregate_mean)
-        probability = improvement_probabilities(finals)[0]
-        sides = "; ".join(f"{name}: {len(scores)} trials, mean {means[name]:.1f} [{cis[name][0]:.1f}, "
-                          f"{cis[name][1]:.1f}]" for name, scores in finals.items())
-        low, high = probability["ci"]
-        print(f"{arm}: {sides}; P(seeds >= {args.below} > seeds < {args.below}) = "
-              f"{probability['probability']:.2f} [{low:.2f}, {high:.2f}]")
-
+        means = interval_estimates(finals, "mean")
+        probability = pair_interval(improvement_probabilities(finals)[0]).format(PROBABILITY_STEP)
+        sides = "; ".join(f"{name}: {len(scores)} trials, mean {means[name].format(SCORE_STEP)}"
+                          for name, scores in finals.items())
+        print(f"{arm}: {sides}; P(seeds >= {args.below} > seeds < {args.below}) = {probability}")
 
 if __name__ == "__main__":
     main()

@@ -225,6 +225,10 @@ def missing_pieces(env_class: type) -> list[str]:
     """
     if not (isinstance(env_class, type) and issubclass(env_class, ImpedanceEnv)):
         return ["a subclass of sb3_vic.envs.ImpedanceEnv"]
+    unset = [f"{name} ({how})" for name, how in env_class.settings.items() if not hasattr(env_class, name)]
+    if unset:  # the pieces come from these: name them, not what they would give
+        return unset
+
     def owner(piece: str) -> type | None:  # the class of the MRO that defines ``piece``
         return next((cls for cls in env_class.__mro__ if piece in vars(cls)), None)
 

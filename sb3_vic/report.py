@@ -10,7 +10,8 @@ and writes to ``SWEEP_DIR/report/``:
   95 % CIs (the paper's "more reliably", as Agarwal et al. 2021 define it);
 - ``report.md`` and ``stats.json``: per arm, the number of trials, the mean and IQM of the final
   scores with 95 % CIs, the fraction that solved the task (final score >= ``solved_threshold`` of
-  the sweep config, or ``--solved``), the fraction of final measurement episodes meeting the
+  the sweep config, or ``--solved``; "–" where neither sets one: a score of 0 means nothing on a new robot, whose
+  solved criteria the next column reads), the fraction of final measurement episodes meeting the
   robot's ``solved_criteria``, how much the mean learning curve still rises at its end
   (:func:`late_rise`: has the budget reached the plateau?), how many trials ever had a periodic
   evaluation meeting those criteria and the median step of the first (how fast an arm learns); the
@@ -25,10 +26,12 @@ and writes to ``SWEEP_DIR/report/``:
   ``table_force.png``: the paper's Fig. 7) and each arm in its own folder (the hopper's
   ``impedance_profile.png``: Fig. 4, and q_des against q: Fig. 5).
 
-Statistics come from rliable (Agarwal et al., NeurIPS 2021): stratified bootstrap CIs
-(percentile method, ``RESAMPLES`` or ``PAIR_RESAMPLES`` resamples, fixed seed), its IQM, performance profiles and
-probability of improvement (the Mann-Whitney U statistic). Each arm is one "task" with its
-trials as runs, so the bootstrap resamples trials within each arm.
+Statistics follow rliable (Agarwal et al., NeurIPS 2021): stratified bootstrap CIs (percentile method, fixed seed),
+its IQM, performance profiles and probability of improvement (the Mann-Whitney U statistic). Each arm is one "task"
+with its trials as runs, so the bootstrap resamples trials within each arm. The printed intervals come from
+:mod:`sb3_vic.statistics` (exact, or 200,000 resamples with their Monte-Carlo error, printed to digits that do not
+move with the bootstrap's seed; the report says how each was drawn); the figures' bands from rliable itself
+(``CURVE_RESAMPLES`` and ``PROFILE_RESAMPLES``).
 """
 
 from __future__ import annotations
@@ -46,13 +49,17 @@ from typing import Any
 import numpy as np
 import yaml
 
+from sb3_vic import statistics
 from sb3_vic.plots import plt  # pyplot, imported after plots selects the offscreen backend
 from sb3_vic.runs import first_solved_step
+from sb3_vic.statistics import Interval
 
-RESAMPLES = 2000  # for the CIs of means, IQMs and learning curves
-#: for the probabilities of improvement and the profiles' bands, whose statistic rliable recomputes in
-#: Python per resample (about 2 ms a pair): 36 pairs of 9 arms take about 40 s here
-PAIR_RESAMPLES = 500
+#: resamples of the learning curves' bands (a figure's, not a printed interval)
+CURVE_RESAMPLES = 2000
+#: resamples of the performance profiles' bands, which rliable recomputes in Python per resample
+PROFILE_RESAMPLES = 500
+#: the finest step a score and a probability are printed to (:meth:`sb3_vic.statistics.Interval.format`)
+SCORE_STEP, PROBABILITY_STEP = 0.1, 0.01
 #: keys of a trial's ``final_metrics`` left out of the metric table (so are the ``term/`` sums): the
 #: return is the score's, and ``solved`` has its own column
 NOT_ROBOT_METRICS = ("return", "solved")
@@ -100,39 +107,29 @@ def iqm(values: np.ndarray) -> float:
     return float(_rliable()[1].aggregate_iqm(np.asarray(values, dtype=float)))
 
 
-def interval_estimates(scores: dict[str, np.ndarray], statistic: Callable[[np.ndarray], float],
-                       seed: int = 0) -> tuple[dict[str, float], dict[str, tuple[float, float]]]:
-    """``statistic`` of each arm's ``scores`` (shape ``(trials,)``) and its 95 % stratified-bootstrap CI."""
-    columns = {arm: np.asarray(v, dtype=float)[:, None] for arm, v in scores.items()}
-    points, cis = _interval_estimates(columns, lambda x: np.array([statistic(x)]), RESAMPLES, seed)
-    return ({arm: float(points[arm][0]) for arm in scores},
-            {arm: (float(cis[arm][0, 0]), float(cis[arm][1, 0])) for arm in scores})
-
-
-def bootstrap_ci(values: np.ndarray, statistic: Callable[[np.ndarray], float], seed: int = 0) -> tuple[float, float]:
-    """95 % stratified-bootstrap interval of ``statistic(values)`` (:func:`interval_estimates`, one arm)."""
-    return interval_estimates({"_": values}, statistic, seed)[1]["_"]
+def interval_estimates(scores: dict[str, np.ndarray], statistic: str, seed: int = 0) -> dict[str, Interval]:
+    """``statistic`` ("mean" or "iqm") of each arm's ``scores`` (shape ``(trials,)``) with its 95 % interval
+    (:func:`sb3_vic.statistics.interval`; each arm's from its own draws, so adding an arm moves no other's)."""
+    return {arm: statistics.interval(values, statistic, seed) for arm, values in scores.items()}
 
 
 def curve_band(curves: np.ndarray, seed: int = 0) -> np.ndarray:
     """95 % stratified-bootstrap CI of the mean curve, shape ``(2, steps)``, of ``curves`` ``(trials, steps)``:
     each resample of the trials gives a whole mean curve."""
     _, cis = _interval_estimates({"_": np.asarray(curves, dtype=float)[:, None, :]},
-                                 lambda x: x.mean(axis=(0, 1)), RESAMPLES, seed)
+                                 lambda x: x.mean(axis=(0, 1)), CURVE_RESAMPLES, seed)
     return cis["_"]
 
 
 def improvement_probabilities(finals: dict[str, np.ndarray], seed: int = 0) -> list[dict]:
-    """For each pair of arms ``(x, y)``: P(a trial of x scores higher than one of y), ties counted half,
-    with its 95 % CI (rliable's ``probability_of_improvement``)."""
-    metrics = _rliable()[1]
-    pairs = {f"{x}\n{y}": [np.asarray(finals[x], dtype=float)[:, None], np.asarray(finals[y], dtype=float)[:, None]]
-             for x, y in itertools.combinations(finals, 2)}
-    if not pairs:
-        return []
-    points, cis = _interval_estimates(pairs, metrics.probability_of_improvement, PAIR_RESAMPLES, seed)
-    return [{"x": key.split("\n")[0], "y": key.split("\n")[1], "probability": float(np.ravel(points[key])[0]),
-             "ci": tuple(float(c) for c in np.ravel(cis[key]))} for key in pairs]
+    """For each pair of arms ``(x, y)``: P(a trial of x scores higher than one of y), ties counted half, with its
+    95 % interval (:func:`sb3_vic.statistics.improvement`), its Monte-Carlo error and resamples (0: exact)."""
+    found = []
+    for x, y in itertools.combinations(finals, 2):
+        estimate = statistics.improvement(finals[x], finals[y], seed)
+        found.append({"x": x, "y": y, "probability": estimate.point, "ci": (estimate.low, estimate.high),
+                      "mc_error": estimate.mc_error, "resamples": estimate.resamples})
+    return found
 
 
 def late_rise(curves: np.ndarray, window: int = PLATEAU_WINDOW) -> tuple[float | None, float | None]:
@@ -178,13 +175,11 @@ def final_scores(arms: dict[str, list[dict]]) -> dict[str, np.ndarray]:
     return {arm: np.array([t["final"] for t in trials]) for arm, trials in arms.items()}
 
 
-def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
+def arm_rows(arms: dict[str, list[dict]], solved: float | None) -> list[dict]:
     """One row of statistics per arm: final-score mean and IQM with CIs, the solved fractions and the
     median of each robot metric over the trials' final measurements (None where no trial has one)."""
     finals = final_scores(arms)
-    metrics = _rliable()[1]
-    means, mean_cis = interval_estimates(finals, metrics.aggregate_mean)
-    iqms, iqm_cis = interval_estimates(finals, metrics.aggregate_iqm)
+    means, iqms = interval_estimates(finals, "mean"), interval_estimates(finals, "iqm")
     names = [name for name in dict.fromkeys(k for trials in arms.values() for t in trials
                                             for k in t.get("final_metrics", {}))
              if name not in NOT_ROBOT_METRICS and not name.startswith("term/")]
@@ -197,12 +192,45 @@ def arm_rows(arms: dict[str, list[dict]], solved: float) -> list[dict]:
             values = [t["final_metrics"].get(name, np.nan) for t in trials if "final_metrics" in t]
             finite = [v for v in values if v is not None and np.isfinite(v)]
             medians[name] = float(np.median(finite)) if finite else None
-        rows.append({"arm": arm, "n": len(trials), "mean": means[arm], "mean_ci": mean_cis[arm], "iqm": iqms[arm],
-                     "iqm_ci": iqm_cis[arm], "solved": float(np.mean(finals[arm] >= solved)),
+        by_score = None if solved is None else float(np.mean(finals[arm] >= solved))
+        rows.append({"arm": arm, "n": len(trials), **interval_fields("mean", means[arm]),
+                     **interval_fields("iqm", iqms[arm]), "solved": by_score,
                      "criteria_solved": float(np.mean(measured)) if len(measured) == len(trials) else None,
                      "late_rise": rise, "late_rise_fraction": rise_fraction,
                      **first_solved_summary(trials), "metrics": medians})
     return rows
+
+
+def interval_fields(name: str, estimate: Interval) -> dict[str, Any]:
+    """A row's ``name``, ``name_ci``, ``name_mc_error`` and ``name_resamples`` (0: exact) from ``estimate``."""
+    return {name: estimate.point, f"{name}_ci": (estimate.low, estimate.high), f"{name}_mc_error": estimate.mc_error,
+            f"{name}_resamples": estimate.resamples}
+
+
+def row_interval(row: dict, name: str) -> Interval:
+    """The interval a row holds under ``name`` (:func:`interval_fields`)."""
+    return Interval(row[name], *row[f"{name}_ci"], row[f"{name}_mc_error"], row[f"{name}_resamples"])
+
+
+def pair_interval(pair: dict) -> Interval:
+    """The interval of one of :func:`improvement_probabilities`' pairs."""
+    return Interval(pair["probability"], *pair["ci"], pair["mc_error"], pair["resamples"])
+
+
+def method_note(rows: list[dict], improvements: list[dict]) -> str:
+    """How the printed intervals were drawn: the resamples and the largest Monte-Carlo error of their ends."""
+    score_error = max((r[f"{n}_mc_error"] for r in rows for n in ("mean", "iqm")), default=0.0)
+    sampled = [p for p in improvements if p["resamples"]]
+    pair_error = max((p["mc_error"] for p in sampled), default=0.0)
+    pairs = (f"the probabilities' intervals are exact bootstrap distributions where the smaller arm has at most "
+             f"{statistics.EXACT_MAX_TRIALS} trials ({len(improvements) - len(sampled)} of {len(improvements)}), "
+             f"otherwise {statistics.RESAMPLES:,} resamples (largest Monte-Carlo error of an end {pair_error:.2g})"
+             if improvements else "")
+    return (f"Intervals: 95 % stratified bootstrap, percentile method (rliable's scheme; sb3_vic.statistics). The "
+            f"means and IQMs from {statistics.RESAMPLES:,} resamples (largest Monte-Carlo error of an end "
+            f"{score_error:.2g})" + (f"; {pairs}" if pairs else "") + ". Each interval is printed to the power of ten "
+            f"at or above {statistics.PRINT_SAFETY:g} times its Monte-Carlo error, so its printed digits do not move "
+            "with the bootstrap's seed.")
 
 
 def first_solved_summary(trials: list[dict]) -> dict[str, Any]:
@@ -225,19 +253,21 @@ def first_solved_cell(row: dict) -> str:
     return f"{row['first_solved_trials']}/{row['n']} · " + ("never" if median is None else f"{median / 1000:g}k")
 
 
-def markdown(rows: list[dict], solved: float, improvements: list[dict]) -> str:
+def markdown(rows: list[dict], solved: float | None, improvements: list[dict]) -> str:
     """The report's tables: scores, robot metrics (if any trial recorded them) and improvement probabilities."""
-    lines = [f"| arm | trials | mean final score [95% CI] | IQM [95% CI] | solved (score >= {solved:g}) "
+    by_score = "solved by score (no solved_threshold set)" if solved is None else f"solved (score >= {solved:g})"
+    lines = [f"| arm | trials | mean final score [95% CI] | IQM [95% CI] | {by_score} "
              "| final episodes meeting the robot's solved criteria "
              f"| late rise of the mean curve (last {PLATEAU_WINDOW} evaluations against the {PLATEAU_WINDOW} before) "
              "| trials whose evaluations ever met the criteria · median step of the first |",
              "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         criteria = "–" if r["criteria_solved"] is None else f"{r['criteria_solved']:.0%}"
+        by_score = "–" if r["solved"] is None else f"{r['solved']:.0%}"
         rise = "–" if r["late_rise"] is None else f"{r['late_rise']:+.1f}" + (
             "" if r["late_rise_fraction"] is None else f" ({r['late_rise_fraction']:+.1%})")
-        lines.append(f"| {r['arm']} | {r['n']} | {r['mean']:.1f} [{r['mean_ci'][0]:.1f}, {r['mean_ci'][1]:.1f}] | "
-                     f"{r['iqm']:.1f} [{r['iqm_ci'][0]:.1f}, {r['iqm_ci'][1]:.1f}] | {r['solved']:.0%} | {criteria} "
+        lines.append(f"| {r['arm']} | {r['n']} | {row_interval(r, 'mean').format(SCORE_STEP)} | "
+                     f"{row_interval(r, 'iqm').format(SCORE_STEP)} | {by_score} | {criteria} "
                      f"| {rise} | {first_solved_cell(r)} |")
     tables = ["\n".join(lines)]
     names = list(rows[0]["metrics"]) if rows else []
@@ -254,9 +284,10 @@ def markdown(rows: list[dict], solved: float, improvements: list[dict]) -> str:
         pair_lines = ["Probability that a trial of arm X ends with a higher final score than a trial of arm Y "
                       "(ties count half; 0.5: no difference), 95 % CI:", "",
                       "| arm X | arm Y | P(X > Y) [95% CI] |", "|---|---|---|"]
-        pair_lines += [f"| {p['x']} | {p['y']} | {p['probability']:.2f} [{p['ci'][0]:.2f}, {p['ci'][1]:.2f}] |"
+        pair_lines += [f"| {p['x']} | {p['y']} | {pair_interval(p).format(PROBABILITY_STEP)} |"
                        for p in improvements]
         tables.append("\n".join(pair_lines))
+    tables.append(method_note(rows, improvements))
     return "\n\n".join(tables)
 
 
@@ -328,7 +359,7 @@ def short_labels(names: list[str]) -> list[str]:
     return labels
 
 
-def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
+def figures(arms: dict[str, list[dict]], solved: float | None, out: Path) -> list[str]:
     names = list(arms)
     ticks = short_labels(names)
     fig, ax = plt.subplots(figsize=(max(6.0, 1.2 * len(names)), 4.0))
@@ -359,11 +390,13 @@ def figures(arms: dict[str, list[dict]], solved: float, out: Path) -> list[str]:
 
     fig, ax = plt.subplots(figsize=(max(6.0, 1.2 * len(names)), 4.0))
     for i, arm in enumerate(names):
-        best = [t["final"] for t in arms[arm] if t["final"] >= solved]
+        best = [t["final"] for t in arms[arm] if (t.get("final_metrics", {}).get("solved", 0) >= 0.5
+                                                   if solved is None else t["final"] >= solved)]
         ax.scatter(np.full(len(best), i), best, s=18)
     ax.set_xticks(range(len(names)), ticks, fontsize=8)
     ax.set_ylabel("final evaluation score")
-    ax.set_title(f"best runs: trials scoring >= {solved:g}")
+    ax.set_title("best runs: trials whose final episodes mostly met the robot's solved criteria" if solved is None
+                 else f"best runs: trials scoring >= {solved:g}")
     fig.tight_layout()
     fig.savefig(out / "best_runs.png", dpi=100)
     plt.close(fig)
@@ -377,7 +410,7 @@ def performance_profiles(arms: dict[str, list[dict]], labels: list[str], path: P
     finals = {label.replace("\n", " "): scores[:, None] for label, scores in zip(labels, final_scores(arms).values())}
     every = np.concatenate(list(finals.values()))
     taus = np.linspace(every.min(), every.max(), 51) if every.max() > every.min() else every[0]
-    profiles, cis = library.create_performance_profile(finals, taus, reps=PAIR_RESAMPLES)
+    profiles, cis = library.create_performance_profile(finals, taus, reps=PROFILE_RESAMPLES)
     fig, ax = plt.subplots(figsize=(7.0, 4.0))
     plot_utils.plot_performance_profiles(profiles, taus, performance_profile_cis=cis, ax=ax,
                                          colors=dict(zip(finals, plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -405,7 +438,8 @@ def report(sweep_dir: Path, solved: float | None = None) -> Path:
                              "were they run with different eval_freq?")
     if solved is None:
         sweep = yaml.safe_load((sweep_dir / "sweep.yml").read_text()) if (sweep_dir / "sweep.yml").exists() else {}
-        solved = float(sweep.get("solved_threshold", 0.0))
+        solved = sweep.get("solved_threshold")
+        solved = None if solved is None else float(solved)
     out = sweep_dir / "report"
     out.mkdir(exist_ok=True)
     rows = arm_rows(arms, solved)

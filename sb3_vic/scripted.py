@@ -26,6 +26,7 @@ from stable_baselines3.common.env_util import unwrap_wrapper
 import sb3_vic  # noqa: F401  (registers the ids)
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.envs.circle_task import ArmCircleEnv
+from sb3_vic.registration import resolve_env_id
 from sb3_vic.wrappers import CartesianTargets, CartesianVariableGain, VariableGainPD
 
 DOWN = (1.0, 0.0, 0.0, 0.0)  # quaternion (x, y, z, w): the tool's z axis pointing straight down
@@ -118,6 +119,7 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     try:
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
+        args.env = resolve_env_id(args.env)  # an unknown id or a module that does not import: one line
         env = gym.make(args.env, **env_kwargs)
         CircleController(env, hover_height=args.hover)
     except (ConfigError, ValueError, TypeError, gym.error.Error) as error:

@@ -150,6 +150,29 @@ def load_sweep(path: Path) -> dict[str, Any]:
     return sweep
 
 
+def check_arms(sweep: dict[str, Any], path: Path) -> None:
+    """Build each arm's env once (every distinct id and env kwargs), so that a kwarg the env refuses stops the
+    sweep before any trial starts, with a line naming the arm, instead of failing every trial of it."""
+    import gymnasium as gym
+
+    import sb3_vic  # noqa: F401  (registers the ids)
+
+    seen = set()
+    for trial in expand(sweep):
+        key = (trial.env_id, json.dumps(trial.env_kwargs, sort_keys=True, default=str))
+        if key in seen:
+            continue
+        seen.add(key)
+        try:
+            gym.make(trial.env_id, **trial.env_kwargs).close()
+        except (ValueError, TypeError, gym.error.Error) as error:
+            lists = [k for arm in sweep["arms"] if arm["env"] == trial.env_id
+                     for k, v in (arm.get("env_kwargs") or {}).items() if isinstance(v, list) and k in str(error)]
+            hint = (f" (a list is a grid axis, one arm a value: write {lists[0]}: [[...]] for one value that is a "
+                    "list)" if lists else "")
+            raise ConfigError(f"{path}: arm {trial.arm!r}: {error}{hint}") from None
+
+
 def expand(sweep: dict[str, Any]) -> list[Trial]:
     """Every trial of the grid: algo x arm x env-kwarg grid x seeds. An env kwarg given as
     ``{per_seed: [v0, v1, ...]}`` is no axis: the trial of seed ``s`` takes ``v[s % len(v)]``
@@ -511,6 +534,7 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     try:
         sweep = load_sweep(args.config)
+        check_arms(sweep, args.config)
         if args.out:
             sweep["out"] = args.out
         counts = run_sweep(sweep, args.address, args.cpus_per_trial, args.max_workers)

@@ -24,7 +24,7 @@ from sb3_vic import groups, runs
 from sb3_vic.algos import BACKENDS, default_algo, default_backend
 from sb3_vic.config import ALGOS, ConfigError, parse_key_values
 from sb3_vic.registration import resolve_env_id, robot_class, split_module
-from sb3_vic.training import TrainOptions, algo_kwargs, load_resumable, run_config, train
+from sb3_vic.training import TrainOptions, algo_kwargs, budget_warnings, load_resumable, run_config, train
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -105,6 +105,7 @@ def main(argv: list[str] | None = None) -> None:
             notes = [f"algo: {config['algo']}, recorded in the run's config.yml"]
         else:
             config, notes = resolve_config(args)
+            notes += budget_warnings(config, args.eval_freq)
             if seeds is not None:
                 groups.check_groupable(config["algo"], config.get("backend", "sb3"))
         gym.make(config["env_id"], **runs.env_kwargs_of(config)).close()  # fail early on bad env kwargs

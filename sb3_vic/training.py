@@ -87,12 +87,33 @@ def run_config(algo: str, env: str, seed: int, conf_file: str | Path | None = No
             "hyperparams": hyperparams, "sb3_vic_version": sb3_vic.__version__}
 
 
+def budget_warnings(config: dict[str, Any], eval_freq: int) -> list[str]:
+    """One line for each way the budget silently wastes a run: at or below ``learning_starts`` (the learner makes no
+    gradient update), or below ``eval_freq`` (one evaluation, at the end)."""
+    hyperparams = config["hyperparams"]
+    steps = int(hyperparams["n_timesteps"])
+    starts = hyperparams.get("learning_starts")
+    if starts is None:
+        signature = inspect.signature(algo_class(config["algo"], config.get("backend", "sb3")))
+        starts = signature.parameters["learning_starts"].default
+    warnings = []
+    if steps <= int(starts):
+        warnings.append(f"warning: the budget ({steps} env steps) is at or below learning_starts ({int(starts)}): "
+                        f"this run makes no gradient update; raise -n above {int(starts)} or set --hyperparams "
+                        "learning_starts:N")
+    if eval_freq > steps:
+        warnings.append(f"note: --eval-freq {eval_freq} is above the budget ({steps} env steps): the run is "
+                        "evaluated once, at its end")
+    return warnings
+
+
 def zoo_entry(algo: str, env_id: str, conf_file: str | Path | None = None) -> tuple[dict[str, Any], Path, str]:
     """The hyperparameters of ``env_id`` for ``algo``, the config file they come from and a line saying where.
 
     ``conf_file`` must have an entry for the id. Without one, the packaged ``zoo_configs/<algo>.yml`` gives the
     id's entry; for an id it lacks (a robot of the user's), the robot class's ``zoo_entries[algo]`` where it
-    declares one, else the file's ``default`` entry."""
+    declares one, else the file's entry for the robot's kind (``zoo_default_entry``, e.g. ``default-arm``), else its
+    ``default`` entry."""
     plain = split_module(env_id)[1]
     path = Path(conf_file) if conf_file else packaged_config(algo)
     entries = load_config(path)
@@ -108,8 +129,9 @@ def zoo_entry(algo: str, env_id: str, conf_file: str | Path | None = None) -> tu
     robot = robot_class(env_id)
     if algo in robot.zoo_entries:
         return dict(robot.zoo_entries[algo]), path, f"{robot.__name__}.zoo_entries[{algo!r}] ({path.name} has no entry)"
-    return (entry_for(entries, "default", path), path,
-            f"{path.name}'s default entry: it has no entry for {plain}, nor does {robot.__name__}.zoo_entries")
+    fallback = robot.zoo_default_entry if robot.zoo_default_entry in entries else "default"
+    return (entry_for(entries, fallback, path), path,
+            f"{path.name}'s {fallback} entry: it has no entry for {plain}, nor does {robot.__name__}.zoo_entries")
 
 
 def algo_kwargs(hyperparams: dict[str, Any], n_actions: int) -> dict[str, Any]:

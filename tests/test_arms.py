@@ -105,3 +105,41 @@ def test_an_arm_with_a_bad_urdf_link_joint_count_or_reach_is_refused_in_one_line
     refused(r"fixed_joints \['finger'\] are not movable joints", fixed_joints=("finger",))
     refused(r"the circle at \(2.5, 0.0\) m, radius 0.1 m, lies .* beyond the arm's .* reach",
             circles=((2.5, 0.0, 0.1),))
+
+
+def test_an_arm_task_without_its_arm_is_refused_with_set_arm():
+    """The old message listed joint_names, damping_ratio, ... and never said which attribute gives them."""
+    from sb3_vic.envs.circle_task import ArmCircleEnv
+    from sb3_vic.registration import register_robot
+
+    class NoArm(ArmCircleEnv):
+        pass
+
+    with pytest.raises(ValueError, match=r"^NoArm cannot be registered as a robot: it lacks arm \(set arm = "
+                                         r"Arm\(urdf=\.\.\., end_effector=\.\.\., \.\.\.\) on the class"):
+        register_robot("NoArm", NoArm)
+
+
+def test_a_new_arm_trains_with_the_arms_learner_backend_and_entry():
+    """A new arm on the circle task takes SAC on SBX and the KUKA's entry, as docs/training.md says, not the
+    hopper's TD3 on SB3 and its 100k-step default entry."""
+    from dataclasses import replace
+
+    from sb3_vic.algos import default_algo, default_backend
+    from sb3_vic.envs.circle_task import ArmCircleEnv
+    from sb3_vic.envs.kuka_circle import KUKA_LWR
+    from sb3_vic.registration import register_robot, unregister_robot
+    from sb3_vic.training import run_config
+
+    class OtherKuka(ArmCircleEnv):
+        arm = replace(KUKA_LWR, name="other kuka")
+
+    ids = register_robot("OtherKukaCircle", OtherKuka, check=False)
+    try:
+        assert default_algo(ids[2])[0] == "sac"
+        assert default_backend(ids[2])[0] == "sbx"
+        config = run_config("sac", ids[2], seed=0, backend="sbx")
+        assert config["hyperparams"]["n_timesteps"] == 300000
+        assert config["hyperparams_source"].startswith("sac.yml's default-arm entry")
+    finally:
+        unregister_robot("OtherKukaCircle")

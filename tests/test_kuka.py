@@ -402,3 +402,17 @@ def test_robustness_spans_each_tasks_own_uncertainty_and_builds_with_the_ids_kwa
         (value, _), = overrides.values()
         assert getattr(env.unwrapped, attribute) == pytest.approx(value)
         env.close()
+
+
+@pytest.mark.parametrize("env, message", [
+    ("mymodle:sb3_vic/MyArm-VariableGain-v0", "cannot import 'mymodle': ModuleNotFoundError"),
+    ("sb3_vic/KukaCircle-VariableGai-v0", "unknown env id 'sb3_vic/KukaCircle-VariableGai-v0'; close matches"),
+])
+def test_scripted_refuses_a_bad_env_in_one_line(env, message, capsys):
+    """A misspelled module printed gymnasium's 27-line traceback; every other CLI gives one line."""
+    from sb3_vic.scripted import main as scripted
+
+    with pytest.raises(SystemExit) as stop:
+        scripted(["--env", env, "--episodes", "1"])
+    assert str(stop.value).startswith("sb3_vic.scripted: error: ") and message in str(stop.value)
+    assert "\n" not in str(stop.value) and "Traceback" not in capsys.readouterr().err

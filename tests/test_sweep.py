@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 import yaml
 
+from sb3_vic import statistics
 from sb3_vic.envs import HopperEnv
 from sb3_vic.evaluation import episode_metrics, load_episode
-from sb3_vic.report import bootstrap_ci, curve_band, interval_estimates, iqm, late_rise, report
+from sb3_vic.report import curve_band, interval_estimates, iqm, late_rise, report
 from sb3_vic.sweep import FINAL_EPISODE, check_unchanged, expand, load_sweep, run_sweep, trial_config
 
 pytest.importorskip("ray")
@@ -359,24 +360,24 @@ def test_late_rise_gives_no_fraction_of_a_score_near_zero():
 
 def test_statistics_helpers():
     assert iqm(np.array([1.0, 2.0, 3.0, 100.0, 4.0, 5.0, 6.0, 7.0])) == pytest.approx(4.5)  # mean of 3, 4, 5, 6
-    low, high = bootstrap_ci(np.arange(20.0), np.mean)
-    assert low < 9.5 < high and high - low < 8
+    estimate = statistics.interval(np.arange(20.0), "mean")
+    assert estimate.low < 9.5 < estimate.high and estimate.high - estimate.low < 8
     band = curve_band(np.array([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]]))
     assert band.shape == (2, 3) and band[0, 0] == band[1, 0] == 0.0 and band[0, 1] < 3.0 < band[1, 1]
 
 
 def test_bootstrap_intervals_repeat_for_the_same_seed_whatever_numpys_global_rng_did():
-    """rliable draws resamples from np.random; a report regenerated from the same trials gives the same CIs,
-    and the caller's global RNG is left where it was."""
+    """A report regenerated from the same trials gives the same CIs, and the caller's global RNG is left where it
+    was (rliable, behind the curves' bands, draws its resamples from np.random)."""
     scores = np.array([1385.0, 1512.0, 1358.0, 1218.0, 1507.0])
-    first = bootstrap_ci(scores, iqm)
+    first = statistics.interval(scores, "iqm")
     np.random.seed(123)
     expected_next = np.random.rand()
     np.random.seed(123)
-    assert bootstrap_ci(scores, iqm) == first
-    assert np.random.rand() == expected_next
+    assert statistics.interval(scores, "iqm") == first
     curves = np.array([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]])
     band = curve_band(curves)
+    assert np.random.rand() == expected_next
     np.random.rand(7)  # the global RNG moved on: the band is drawn from its own
     assert np.array_equal(curve_band(curves), band)
 
@@ -385,5 +386,35 @@ def test_an_arms_bootstrap_interval_does_not_depend_on_the_other_arms():
     """Adding an arm to a sweep leaves the CIs the report gave the others."""
     scores = {"fixed": np.array([1385.0, 1512.0, 1358.0, 1218.0, 1507.0]),
               "variable": np.array([1965.0, 1836.0, 1798.0, 1775.0, 1922.0])}
-    alone = interval_estimates({"variable": scores["variable"]}, iqm)[1]["variable"]
-    assert interval_estimates(scores, iqm)[1]["variable"] == alone
+    alone = interval_estimates({"variable": scores["variable"]}, "iqm")["variable"]
+    assert interval_estimates(scores, "iqm")["variable"] == alone
+
+
+def test_an_arm_whose_env_kwargs_the_env_refuses_stops_the_sweep_before_any_trial(tmp_path):
+    """``kp_range: [0.5, 20.0]`` is a grid axis of two arms, each refused by the env: one line names the arm and
+    says how to write one value that is a list, and nothing is trained."""
+    from sb3_vic.config import ConfigError
+    from sb3_vic.sweep import check_arms
+
+    path = tmp_path / "sweep.yml"
+    path.write_text(yaml.safe_dump({"out": str(tmp_path / "out"), "n_timesteps": 1000, "seeds": [0], "arms": [
+        {"env": "sb3_vic/Hopper-VariableGain-v0", "env_kwargs": {"kp_range": [0.5, 20.0]}}]}))
+    with pytest.raises(ConfigError, match=r"arm 'td3 Hopper-VariableGain-v0 kp_range=0.5': kp_range must be a pair "
+                                          r".*write kp_range: \[\[\.\.\.\]\] for one value that is a list"):
+        check_arms(load_sweep(path), path)
+    assert not (tmp_path / "out").exists()
+    path.write_text(path.read_text().replace("- 0.5\n      - 20.0", "- - 0.5\n        - 20.0"))
+    check_arms(load_sweep(path), path)  # [[0.5, 20.0]]: one arm, which builds
+
+
+def test_without_a_solved_threshold_the_report_claims_no_score_as_solved(tmp_path):
+    """A new robot's sweep without solved_threshold printed "solved (score >= 0) 100 %" while its own solved
+    criteria gave 0 %: now the score column says none is set and the robot's criteria stand alone."""
+    root = fixture_sweep(tmp_path, {"A": [1.0, 2.0, 3.0]})
+    (root / "sweep.yml").write_text(yaml.safe_dump({}))
+    for trial in (root / "trials").iterdir():
+        record = json.loads((trial / "result.json").read_text())
+        (trial / "result.json").write_text(json.dumps({**record, "final_metrics": {"return": 1.0, "solved": 0.0}}))
+    text = (report(root) / "report.md").read_text()
+    assert "solved by score (no solved_threshold set)" in text and "score >= 0" not in text
+    assert "| A | 3 |" in text and "| – | 0% |" in text  # no score threshold, 0 % by the robot's criteria

@@ -289,3 +289,21 @@ def test_sample_efficient_learners_train_from_their_zoo_entries(tmp_path, algo):
     run = tmp_path / algo / "KukaCircleHeight-VariableGain-v0_1"
     model = {"sac": SAC, "tqc": TQC, "crossq": CrossQ}[algo].load(run / "final_model.zip")
     assert model.num_timesteps == 400 and yaml.safe_load((run / "config.yml").read_text())["algo"] == algo
+
+
+def test_a_budget_at_or_below_learning_starts_is_warned_in_one_line_naming_both():
+    """The docs' ``-n 3000`` against the entry's ``learning_starts: 5000`` made zero gradient updates silently."""
+    from sb3_vic.training import budget_warnings
+
+    args = build_parser().parse_args(["--env", "sb3_vic/Hopper-VariableGain-v0", "-n", "3000"])
+    config, _ = resolve_config(args)
+    assert config["hyperparams"]["learning_starts"] == 5000
+    warning, note = budget_warnings(config, 10000)
+    assert warning.startswith("warning: the budget (3000 env steps) is at or below learning_starts (5000)")
+    assert "no gradient update" in warning and "\n" not in warning
+    assert note == "note: --eval-freq 10000 is above the budget (3000 env steps): the run is evaluated once, at its end"
+    config["hyperparams"]["n_timesteps"] = 6000
+    assert budget_warnings(config, 5000) == []
+    del config["hyperparams"]["learning_starts"]  # the learner's own default (SB3's TD3: 100)
+    config["hyperparams"]["n_timesteps"] = 100
+    assert "learning_starts (100)" in budget_warnings(config, -1)[0]

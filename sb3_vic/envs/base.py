@@ -99,6 +99,9 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     damping_ratio: ClassVar[float | tuple[float, ...]]
     #: joint positions (rad) the ``"nominal"`` target map centres on
     nominal_posture: ClassVar[tuple[float, ...]]
+    #: class attributes a subclass must set because others come from them (the arm task's ``arm``), each with the
+    #: line that says how: registration names them in place of the pieces they give
+    settings: ClassVar[dict[str, str]] = {}
     #: default kwargs of each parametrisation ("Torque", "FixedGain", "VariableGain") and of "Tracking"
     control_defaults: ClassVar[dict[str, dict[str, Any]]]
     #: robot kwargs that every registered id of the robot takes as its defaults, over the constructor's (the
@@ -117,8 +120,11 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
     #: (without SBX it falls back to SB3 and says so)
     default_backend: ClassVar[str] = "sb3"
     #: hyperparameters by learner (an rl_zoo3 entry each) for ids that the packaged zoo configs do not list (a
-    #: robot of the user's); where a learner has none here, its packaged config's ``default`` entry
+    #: robot of the user's); where a learner has none here, its packaged config's :attr:`zoo_default_entry`
     zoo_entries: ClassVar[dict[str, dict[str, Any]]] = {}
+    #: the packaged zoo config's entry that an id of this robot kind takes where the file lists no entry for it
+    #: (``"default"``, the hopper's; ``"default-arm"`` for every arm on the circle task)
+    zoo_default_entry: ClassVar[str] = "default"
     #: minutes the default command (default learner and budget) took here, by backend, on one core of a
     #: 2-core CPU with another training beside it; printed when a run starts with the defaults
     default_run_minutes: ClassVar[dict[str, float]] = {}

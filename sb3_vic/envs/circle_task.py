@@ -122,9 +122,20 @@ class ArmCircleEnv(ImpedanceEnv):
     #: the arm: a subclass sets it, and with it the robot attributes the arm owns (joint names, damping ratio,
     #: nominal posture, control and Cartesian defaults, reality gaps, actuator randomisation, task workspace)
     arm: ClassVar[Arm]
+    settings = {"arm": "set arm = Arm(urdf=..., end_effector=..., ...) on the class (sb3_vic.envs.arms.Arm, which "
+                        "gives joint_names, damping_ratio, nominal_posture and control_defaults; "
+                        "docs/adding_a_robot.md)"}
     #: the reward and tool the ids pose: with them SAC solves KukaCircleHeight with variable gains at 300k steps
     #: (docs/ARM_TASK.md, sections 10-12)
     task_defaults = {"reward": "tuned", "tool": "sphere"}
+    #: under the ids' defaults SAC and TD3 both first solve the KUKA's task at a median 120k steps (3 seeds each);
+    #: SAC by the rule of sweeps/pilots/kuka_td3.yml (the lower median wall clock) and for its more robust finals
+    #: (docs/ARM_TASK.md, sec. 13). Every arm on the circle task takes it, a new one included.
+    default_algo = "sac"
+    #: SBX's SAC solved the task in 0.50x SB3's time (docs/ARM_TASK.md, section 12); the arm studies ran on it
+    default_backend = "sbx"
+    #: an arm the packaged configs do not list trains from the KUKA's entries (``default-arm``: 300k steps for SAC)
+    zoo_default_entry = "default-arm"
     #: the tool point (the sphere's centre; on the flange, its face's centre; m, world frame) and the tool's
     #: orientation relative to the nominal posture's (the rotation vector of R R_nominal^T, rad, world frame)
     task_axes = ("x", "y", "z", "rx", "ry", "rz")

@@ -109,12 +109,6 @@ class KukaCircleEnv(ArmCircleEnv):
     """
 
     arm = KUKA_LWR
-    #: under the ids' defaults SAC and TD3 both first solve at a median 120k steps (3 seeds each); SAC by the rule
-    #: of sweeps/pilots/kuka_td3.yml (the lower median wall clock) and for its more robust finals
-    #: (docs/ARM_TASK.md, sec. 13)
-    default_algo = "sac"
-    #: SBX's SAC solved the task in 0.50x SB3's time (docs/ARM_TASK.md, section 12); the arm studies ran on it
-    default_backend = "sbx"
     #: the default command's median over seeds 20-22 on SBX (29-37 min) beside another training and the test
     #: suite, on this project's 2-core CPU machine (benchmarks/results/defaults_check/); SB3 takes about 2x
     default_run_minutes = {"sbx": 34.0, "sb3": 68.0}

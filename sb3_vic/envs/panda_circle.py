@@ -97,6 +97,4 @@ class PandaCircleEnv(ArmCircleEnv):
     """
 
     arm = PANDA
-    default_algo = "sac"
-    default_backend = "sbx"
     camera = {"target": (0.45, 0.0, 0.85), "distance": 1.4, "yaw": 50.0, "pitch": -30.0}

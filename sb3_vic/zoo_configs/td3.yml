@@ -85,6 +85,9 @@ default:
   <<: *hopper
   n_timesteps: !!float 1e5
 
+# Any arm on the circle task that this file does not list (an arm of your own): the KUKA's entry.
+default-arm: *kuka
+
 # The Cartesian ids share their joint-space counterpart's entry (CartesianFixedGain the FixedGain one,
 # CartesianVariableGain the VariableGain one): untuned for task space, so that a comparison changes only
 # the command space (docs/TASK_SPACE.md).

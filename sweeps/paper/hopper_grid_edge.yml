@@ -22,6 +22,10 @@
 # - The screen decides nothing against the paper: it says which arms get seeds 3-9 (the study's 10) next. The verdict
 #   "variable vs best fixed" is re-decided at 10 seeds an arm with the study's rule (P(variable > best fixed) on the
 #   final scores, 95 % CI; a side wins where the CI excludes 0.5).
+# Started at 13:42 with `kp_range: [0.5, 20.0]`, which the sweep reads as a grid axis (two arms, kp_range 0.5 and
+#   kp_range 20.0): both failed at construction, so fixed Kp 20 ran first. Fixed to [[0.5, 20.0]] and their six
+#   failed trial folders removed before any variable-gain trial trained; the sweep now checks every arm's env
+#   kwargs before it starts (issue 74's bad input). The order of the trials that ran is Kp 20, variable gain, Kp 15.
 out: sweeps/results/hopper_grid_edge
 algo: td3
 backend: sbx
@@ -34,7 +38,7 @@ solved_threshold: 100
 seeds: [0, 1, 2]
 arms:
   - env: sb3_vic/Hopper-VariableGain-v0
-    env_kwargs: {kp_range: [0.5, 20.0]}
+    env_kwargs: {kp_range: [[0.5, 20.0]]}  # one value that is a list: a bare list is a grid axis
   - env: sb3_vic/Hopper-FixedGain-v0
     env_kwargs: {kp: 20.0}
   - env: sb3_vic/Hopper-FixedGain-v0
