@@ -44,9 +44,24 @@ def write_gif(frames: list[np.ndarray], path: Path, dt: float) -> None:
 
 
 def labels(paths: list[Path]) -> list[str]:
-    """Short, unique names for the models: their run folders' names (numbered if they repeat)."""
+    """Short, unique names for the models: their run folders' names, with as many of the folders above as tell
+    them apart (``td3/Hopper-VariableGain-v0_1`` beside ``sac/Hopper-VariableGain-v0_1``), numbered only when
+    the paths themselves repeat."""
+    folders = [path.resolve().parent.parts for path in paths]
+    for depth in range(1, max(len(parts) for parts in folders) + 1):
+        names = ["/".join(parts[-depth:]) for parts in folders]
+        if len(set(names)) == len(names):
+            return [name if depth > 1 or path.parent.name else path.stem for name, path in zip(names, paths)]
     names = [path.parent.name or path.stem for path in paths]
-    return [name if names.count(name) == 1 else f"{name} #{i + 1}" for i, name in enumerate(names)]
+    return [f"{name} #{i + 1}" for i, name in enumerate(names)]
+
+
+def solved_by_episode(episode_rows: list[dict[str, float]], seeds: list[int]) -> str:
+    """``"4 of 5 (seed 2 not)"``: which episodes met the robot's solved criteria."""
+    missed = [str(seed) for seed, row in zip(seeds, episode_rows) if not row.get("solved")]
+    solved = len(episode_rows) - len(missed)
+    return f"{solved} of {len(episode_rows)}" + (f" (seed{'s' if len(missed) > 1 else ''} {', '.join(missed)} not)"
+                                                 if missed else "")
 
 
 def run_conditions(args: argparse.Namespace, seeds: list[int], kind: str) -> None:
@@ -138,6 +153,8 @@ def main(argv: list[str] | None = None) -> None:
     for key in dict.fromkeys(k for values in summaries.values() for k in values):  # e.g. term/tracking in some
         table.add_row(key, *(f"{values[key]:.3f}" if np.isfinite(values.get(key, np.nan)) else "–"  # "–": not
                              for values in summaries.values()))  # measured, e.g. no landing, no targets
+    table.add_row("solved, episode by episode (the robot's solved criteria)",
+                  *(solved_by_episode(rows[name], seeds) for name in summaries))
     Console(width=250).print(table)
 
     metrics = {name: {"env_id": env_id, "seeds": seeds, "mean": summaries[name], "episodes": rows[name],
@@ -149,6 +166,7 @@ def main(argv: list[str] | None = None) -> None:
     figures = main_episode.robot.episode_figures({n: e.infos for n, e in first.items()}, main_episode.dt)
     for name, figure in figures.items():
         figure.savefig(out / name, dpi=100)
+        plt.close(figure)
     if args.video:
         write_gif(main_episode.frames, out / "video.gif", main_episode.dt)
     print(f"wrote {', '.join(['metrics.json', *figures, *(['video.gif'] if args.video else [])])} to {out}")

@@ -196,3 +196,38 @@ def test_a_saved_episode_gives_back_the_same_metrics_and_figures(runs, tmp_path)
         np.testing.assert_equal(episode_metrics(loaded), episode_metrics(episode))  # NaN where unmeasured
         assert loaded.robot.episode_figures({"saved": loaded.infos}, loaded.dt).keys() == \
             episode.robot.episode_figures({"run": episode.infos}, episode.dt).keys()
+
+
+def test_compare_labels_tell_apart_runs_of_the_same_name_in_different_algorithm_folders():
+    from pathlib import Path
+
+    from sb3_vic.evaluate import labels
+
+    assert labels([Path("logs/td3/Hopper-VariableGain-v0_1/best_model.zip"),
+                   Path("logs/sac/Hopper-VariableGain-v0_1/best_model.zip")]) == [
+        "td3/Hopper-VariableGain-v0_1", "sac/Hopper-VariableGain-v0_1"]
+    assert labels([Path("a/X_1/m.zip"), Path("a/X_2/m.zip")]) == ["X_1", "X_2"]
+    same = Path("a/X_1/m.zip")
+    assert labels([same, same]) == ["X_1 #1", "X_1 #2"]  # the same model twice: only a number tells them apart
+
+
+def test_evaluate_prints_whether_each_episode_met_the_solved_criteria(runs, tmp_path, capsys):
+    evaluate(["--model", str(runs["hopper"] / "final_model.zip"), "--episodes", "2", "--out", str(tmp_path)])
+    printed = capsys.readouterr().out
+    episodes = json.loads((tmp_path / "metrics.json").read_text())["Hopper-VariableGain-v0_1"]["episodes"]
+    solved = sum(bool(e["solved"]) for e in episodes)
+    assert "solved, episode by episode" in printed and f"{solved} of 2" in printed
+
+
+def test_training_and_evaluating_a_task_space_arm_leave_no_figure_open(tmp_path):
+    """The evaluation callback logged the task's first figure and left the second (impedance_profile.png) open:
+    a 300k-step run ended with matplotlib's "More than 20 figures" warning."""
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+    train(["--algo", "td3", "--backend", "sb3", "--env", "sb3_vic/KukaCircleHeight-CartesianVariableGain-v0",
+           "-f", str(tmp_path), *TINY[:2], "--eval-freq", "100", *TINY[4:], "--env-kwargs", "episode_duration:0.5"])
+    assert plt.get_fignums() == []  # three evaluations, each with the task's two figures
+    evaluate(["--model", str(tmp_path / "td3" / "KukaCircleHeight-CartesianVariableGain-v0_1" / "final_model.zip"),
+              "--episodes", "1", "--out", str(tmp_path / "eval")])
+    assert plt.get_fignums() == []

@@ -403,7 +403,8 @@ def test_an_arm_whose_env_kwargs_the_env_refuses_stops_the_sweep_before_any_tria
                                           r".*write kp_range: \[\[\.\.\.\]\] for one value that is a list"):
         check_arms(load_sweep(path), path)
     assert not (tmp_path / "out").exists()
-    path.write_text(path.read_text().replace("- 0.5\n      - 20.0", "- - 0.5\n        - 20.0"))
+    path.write_text(yaml.safe_dump({"out": str(tmp_path / "out"), "n_timesteps": 1000, "seeds": [0], "arms": [
+        {"env": "sb3_vic/Hopper-VariableGain-v0", "env_kwargs": {"kp_range": [[0.5, 20.0]]}}]}))
     check_arms(load_sweep(path), path)  # [[0.5, 20.0]]: one arm, which builds
 
 

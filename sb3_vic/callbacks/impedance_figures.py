@@ -9,6 +9,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import Figure
 
 from sb3_vic import plots
+from sb3_vic.plots import plt  # pyplot, after plots selects the offscreen backend
 from sb3_vic.envs.base import command_keys
 from sb3_vic.evaluation import episode_metrics, rollout
 
@@ -39,7 +40,10 @@ class ImpedanceFigureCallback(BaseCallback):
     def _on_step(self) -> bool:
         episode = rollout(self.model, self.env_id, self.seed, self.env_kwargs,
                           normalizer=self.model.get_vec_normalize_env())
-        name, figure = next(iter(episode.robot.episode_figures({"policy": episode.infos}, episode.dt).items()))
+        figures = episode.robot.episode_figures({"policy": episode.infos}, episode.dt)
+        name, figure = next(iter(figures.items()))
+        for other in list(figures.values())[1:]:  # only the first is logged: the others are closed unseen
+            plt.close(other)
         self.logger.record(f"eval/{name.removesuffix('.png')}", Figure(figure, close=True), exclude=TEXT_FORMATS)
         for metric, value in episode_metrics(episode).items():  # the robot's metrics, solved and chatter
             if not metric.startswith(("term/", "return")) and np.isfinite(value):
