@@ -40,6 +40,7 @@ nav:
   - Adding a robot: adding_a_robot.md
   - Results: results.md
   - Reproduction: REPRODUCTION.md
+  - Verdicts: verdicts.md
   - Benchmarks:
       - Performance: performance.md
       - Measurements: BENCHMARKS.md

@@ -27,8 +27,9 @@ import numpy as np
 import pybullet as p
 
 import sb3_vic  # noqa: F401
+from sb3_vic.commands import COMMAND_KEYS
 from sb3_vic.envs import HopperEnv, KukaCircleEnv
-from sb3_vic.envs.base import COMMAND_KEYS, impedance_law
+from sb3_vic.envs.base import impedance_law
 
 LEVELS = ("bare", "sensing", "task")
 

@@ -24,7 +24,8 @@ command instead, ``(obs, x) -> (x_des, kx, dx)`` (one entry per task axis, held 
 the measured task coordinates (``"relative"``) or the previous ``x_des`` (``"incremental"``); its
 ``policy.json`` states the task frame, the law and its form (:mod:`sb3_vic.envs.task_space`).
 
-Every file is written atomically. Only models of the PyTorch backend (``--backend sb3``) can be exported.
+Every file is written atomically. A model trained on SBX (JAX) exports through :class:`JaxActor`, its actor rebuilt in
+PyTorch from its parameters.
 """
 
 from __future__ import annotations
@@ -216,6 +217,37 @@ class DeterministicActor(nn.Module):
         return self.net(obs, deterministic=True) if self.stochastic else self.net(obs)
 
 
+class JaxActor(nn.Module):
+    """SBX's actor rebuilt in PyTorch from the model's parameters, the same layers in float32: its dense layers with
+    ReLU, then tanh of the action layer (TD3, DDPG) or of the mean head (SAC, whose deterministic action is the
+    squashed mean), so that a run trained on SBX exports as one trained on SB3 does. ConfigError for an actor of
+    another shape (another activation, layer norm, dropout or learner)."""
+
+    def __init__(self, model: Any) -> None:
+        super().__init__()
+        actor = model.policy.actor
+        heads = {"Actor": 1, "SquashedGaussianActor": 2}.get(type(actor).__name__)
+        params = model.policy.actor_state.params["params"]
+        hidden = len(actor.net_arch)
+        probe = np.array([-2.0, -0.5, 0.0, 0.5, 2.0], dtype=np.float32)  # a loaded model's relu is another object
+        relu = np.allclose(np.asarray(actor.activation_fn(probe)), np.maximum(probe, 0.0))
+        if heads is None or not relu or set(params) != {f"Dense_{i}" for i in range(hidden + heads)}:
+            raise ConfigError(f"export reads SBX actors of dense ReLU layers (TD3, DDPG, SAC), not this "
+                              f"{type(actor).__name__} with layers {sorted(params)}: train with --backend sb3")
+        layers: list[nn.Module] = []
+        for i in range(hidden + 1):  # the hidden layers, then the action layer or the mean head (created first)
+            kernel, bias = (np.array(params[f"Dense_{i}"][key], dtype=np.float32) for key in ("kernel", "bias"))
+            linear = nn.Linear(*kernel.shape)
+            with torch.no_grad():
+                linear.weight.copy_(torch.from_numpy(kernel.T.copy()))
+                linear.bias.copy_(torch.from_numpy(bias))
+            layers += [linear, nn.ReLU() if i < hidden else nn.Tanh()]
+        self.net = nn.Sequential(*layers)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.net(obs)
+
+
 def load_run(run_dir: Path, model_name: str) -> tuple[dict[str, Any], Any, gym.Env, Any]:
     """The run's config, its model, an env of its id (closed by the caller) and its VecNormalize statistics."""
     model_path = run_dir / model_name
@@ -224,10 +256,8 @@ def load_run(run_dir: Path, model_name: str) -> tuple[dict[str, Any], Any, gym.E
                           "final_model.zip and best_model.zip)")
     config = runs.read_run_config(run_dir)
     env_id = resolve_env_id(config["env_id"])
-    if config.get("backend", "sb3") != "sb3":
-        raise ConfigError(f"{run_dir} was trained with --backend {config['backend']}; export reads PyTorch models "
-                          "(--backend sb3)")
-    model = algo_class(config["algo"]).load(model_path, device="cpu")
+    backend = config.get("backend", "sb3")
+    model = algo_class(config["algo"], backend).load(model_path, **({"device": "cpu"} if backend == "sb3" else {}))
     env = gym.make(env_id, **runs.env_kwargs_of(config))
     if model.action_space.shape != env.action_space.shape:
         env.close()
@@ -246,7 +276,9 @@ def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy
     control = unwrap_wrapper(env, ImpedanceAction)
     normalization = () if stats is None else (stats.obs_rms.mean, stats.obs_rms.var, stats.clip_obs, stats.epsilon)
     family = CartesianImpedancePolicy if isinstance(control, CartesianTargets) else ImpedancePolicy
-    policy = family(DeterministicActor(model), control, *normalization)
+    sbx = type(model).__module__.split(".")[0] == "sbx"
+    actor = JaxActor(model) if sbx else DeterministicActor(model)
+    policy = family(actor, control, *normalization)
     if control.action_filter < 1.0:
         return FilteredImpedancePolicy(policy, control.action_filter, control.observe_filter).eval()
     return policy.eval()

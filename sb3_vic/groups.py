@@ -47,6 +47,9 @@ from sb3_vic.config import ConfigError
 GROUPABLE = (("td3", "sbx"), ("ddpg", "sbx"), ("sac", "sbx"))
 #: the share of the memory available now that a group's replay buffers may take
 MEMORY_SHARE = 0.8
+#: the SBX releases this module is tested on (it calls SBX's private ``_train`` and SB3's learn-loop internals, which a
+#: minor release may change): ``[low, high)``, as pyproject.toml's ``sbx-rl`` bound
+SBX_SUPPORTED = ("0.28", "0.29")
 
 
 def parse_seeds(words: Sequence[str]) -> list[int]:
@@ -82,6 +85,33 @@ def check_groupable(algo: str, backend: str, asked_by: str = "--seeds", undo: st
                   else 'use backend sbx (pip install "sb3_vic[sbx]")')
         raise ConfigError(f"{asked_by} asks for seeds trained in one process, which only "
                           f"{groupable_learners()} can do, not {algo} on {backend}: {change}, or {undo}")
+    check_sbx_version(sbx_version(), asked_by, undo)
+
+
+def sbx_version() -> str | None:
+    """The installed sbx-rl's version, or None without it."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("sbx-rl")
+    except PackageNotFoundError:
+        return None
+
+
+def check_sbx_version(installed: str | None, asked_by: str = "--seeds", undo: str = "drop --seeds") -> None:
+    """ConfigError unless ``installed`` lies in :data:`SBX_SUPPORTED` (None: not installed)."""
+    low, high = SBX_SUPPORTED
+    bound = f"sbx-rl>={low},<{high}"
+    if installed is None:
+        raise ConfigError(f"{asked_by} trains on SBX, which is not installed: pip install '{bound}', or {undo}")
+
+    def key(text: str) -> tuple[int, ...]:
+        return tuple(int(part) for part in re.findall(r"\d+", text)[:3])
+
+    if not key(low) <= key(installed) < key(high):
+        raise ConfigError(f"{asked_by} needs {bound}, the SBX releases sb3_vic.groups is tested on (it uses SBX's "
+                          f"private training step), but sbx-rl {installed} is installed: pip install '{bound}', or "
+                          f"{undo}")
 
 
 def check_memory(per_seed_bytes: int, n_seeds: int, available_bytes: int) -> None:
@@ -480,7 +510,8 @@ def train_group(members: list[tuple[dict[str, Any], Path]], options: Any, resume
     Returns True when every seed ran to its budget; False when a signal stopped them, after each saved
     a checkpoint. ConfigError, before anything is written, for a learner that cannot group or a group
     whose replay buffers would not fit in memory."""
-    from sb3_vic.training import open_run, stopping_on_signals
+    from sb3_vic.signals import stopping_on_signals
+    from sb3_vic.training import open_run
 
     if not resume:
         check_group_fits(members[0][0], len(members))

@@ -6,7 +6,7 @@ from typing import Any
 
 import matplotlib
 
-from sb3_vic.envs.base import command_keys
+from sb3_vic.commands import command_keys, is_task_space
 
 matplotlib.use("Agg")  # offscreen: figures go to files and TensorBoard
 import matplotlib.pyplot as plt  # noqa: E402
@@ -46,7 +46,7 @@ def impedance_profile(infos: list[dict[str, Any]], dt: float, joint_names: list[
     tau = series(infos, "tau")
     contact = series(infos, "in_contact")
     n = q.shape[1]
-    task = "kx" in infos[0]
+    task = is_task_space(infos[0])
     if task:
         all_axes = task_axes or [f"axis {i}" for i in range(len(infos[0]["kx"]))]
         names = [all_axes[i] for i in np.arange(len(all_axes))[infos[0].get("commanded_axes", slice(None))]]

@@ -68,6 +68,7 @@ from sb3_vic.algos import BACKENDS
 from sb3_vic.config import ConfigError, is_int, load_yaml
 from sb3_vic.registration import constructor_defaults
 from sb3_vic.runs import CONFIG, atomic_write_text, config_yaml, env_kwargs_of, read_run_config
+from sb3_vic.signals import stopping_on_signals
 
 RESULT = "result.json"
 FINAL_EPISODE = "final_episode.npz"  # in a trial's run folder: its first final episode, step by step
@@ -385,6 +386,17 @@ def check_unchanged(folder: Path, config: dict[str, Any]) -> None:
                           "give the sweep another out folder, or restore the config it ran with")
 
 
+class SweepStop:
+    """A sweep's signals: Ctrl-C stops now (the finished trials are kept), SIGUSR1 lets the running trials finish
+    and starts no more."""
+
+    def __init__(self) -> None:
+        self.interrupted, self.draining = threading.Event(), threading.Event()
+
+    def handle(self, signum: int, frame: Any) -> None:
+        (self.interrupted if signum == signal.SIGINT else self.draining).set()
+
+
 def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial: float = 1.0,
               max_workers: int | None = None, retries: int = 1) -> dict[str, int]:
     """Run every unfinished trial on Ray; returns the counts of done, skipped and failed trials."""
@@ -424,83 +436,71 @@ def run_sweep(sweep: dict[str, Any], address: str | None = None, cpus_per_trial:
     queue = processes(pending, int(sweep.get("seeds_per_process", 1)))  # the processes not yet started
     console = Console()
     # Ctrl-C sets a flag that the loop reads: as a KeyboardInterrupt it was swallowed when it came during ray.init
-    interrupted, draining = threading.Event(), threading.Event()
-    on_main_thread = threading.current_thread() is threading.main_thread()
+    stop = SweepStop()
+    draining = stop.draining
     drain = getattr(signal, "SIGUSR1", None)  # POSIX only
-    previous = {signum: signal.getsignal(signum) for signum in (signal.SIGINT, drain) if signum is not None}
+    with stopping_on_signals([stop], [signal.SIGINT, *([drain] if drain else [])]) as own_signals:
+        if threading.current_thread() is threading.main_thread():
+            print("sb3_vic.sweep: Ctrl-C stops now, keeping the finished trials" + (
+                f"; kill -USR1 {os.getpid()} lets the running trials finish and starts no more" if drain else ""),
+                file=sys.stderr)
 
-    def on_signal(signum: int, frame: Any) -> None:
-        (interrupted if signum == signal.SIGINT else draining).set()
+        def stop_if_interrupted() -> None:
+            if stop.interrupted.is_set():
+                raise KeyboardInterrupt
 
-    def own_signals() -> None:
-        for signum in previous:
-            signal.signal(signum, on_signal)
+        def slots() -> int:
+            """How many processes the cluster's CPUs run at once now (nodes may join or leave): at least one."""
+            return max(int(ray.cluster_resources().get("CPU", 0) // cpus_per_trial), 1)
 
-    if on_main_thread:
-        own_signals()
-        print("sb3_vic.sweep: Ctrl-C stops now, keeping the finished trials" + (
-            f"; kill -USR1 {os.getpid()} lets the running trials finish and starts no more" if drain else ""),
-            file=sys.stderr)
-
-    def stop_if_interrupted() -> None:
-        if interrupted.is_set():
-            raise KeyboardInterrupt
-
-    def slots() -> int:
-        """How many processes the cluster's CPUs run at once now (nodes may join or leave): at least one."""
-        return max(int(ray.cluster_resources().get("CPU", 0) // cpus_per_trial), 1)
-
-    try:  # from Ray's start on, Ctrl-C says what was kept
-        start_ray(address, local_cpus)
-        if on_main_thread:  # in case Ray's start set a handler of its own
-            own_signals()
-        stop_if_interrupted()
-        with Live(_progress(counts, running, draining.is_set()), refresh_per_second=2, transient=False,
-                  console=console) as live:
-            while running or (queue and not draining.is_set()):
-                stop_if_interrupted()
-                while queue and not draining.is_set() and len(running) < slots():  # started in the order listed
-                    unit = queue.pop(0)
-                    attempts = [first_attempt(trial) for trial in unit]
-                    running[submit(unit, attempts)] = (unit, attempts, 0)
-                if not running:  # SIGUSR1 came before anything started
-                    continue
-                ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
-                for ref in ready:
-                    unit, attempts, tries = running.pop(ref)
-                    try:
-                        records = [store_trial(record, out / "trials" / record["trial"]) for record in ray.get(ref)]
-                    except ray.exceptions.RayError as error:  # the worker or its node died: nothing came back
-                        records = [{"trial": t.name, "arm": t.arm, "seed": t.seed, "attempt": a, "status": "failed",
-                                    "error": f"{type(error).__name__}: {error}"[:2000]} for t, a in zip(unit, attempts)]
-                    counts["done"] += sum(record["status"] == "done" for record in records)
-                    failed = [(t, a, r) for t, a, r in zip(unit, attempts, records) if r["status"] != "done"]
-                    failures += [record for _, _, record in failed]
-                    if failed and tries < retries and not draining.is_set():  # a group's failed trials: again as one
-                        again = [t for t, _, _ in failed]
-                        running[submit(again, [a + 1 for _, a, _ in failed])] = (again, [a + 1 for _, a, _ in failed],
-                                                                                  tries + 1)
-                    else:
-                        counts["failed"] += len(failed)
-                live.update(_progress(counts, running, draining.is_set()))
-        if not console.is_terminal:  # rich leaves the table's last line open when it does not refresh in place
-            console.line()
-        counts["not_started"] = sum(len(unit) for unit in queue)
-    except KeyboardInterrupt:
-        for ref in running:
-            ray.cancel(ref, force=True)
-        print(f"interrupted: {counts['done'] + counts['skipped']} finished trials kept in {out}; "
-              "run the same command again to resume", file=sys.stderr)
-        raise
-    finally:
-        if on_main_thread:
-            for signum, handler in previous.items():
-                signal.signal(signum, signal.default_int_handler if handler is None else handler)
-        if failures:
-            with open(out / "failures.jsonl", "a") as log:
-                for record in failures:
-                    log.write(json.dumps(record) + "\n")
-        ray.shutdown()
+        try:  # from Ray's start on, Ctrl-C says what was kept
+            start_ray(address, local_cpus)
+            own_signals()  # in case Ray's start set a handler of its own
+            stop_if_interrupted()
+            with Live(_progress(counts, running, draining.is_set()), refresh_per_second=2, transient=False,
+                      console=console) as live:
+                while running or (queue and not draining.is_set()):
+                    stop_if_interrupted()
+                    while queue and not draining.is_set() and len(running) < slots():  # started in the order listed
+                        unit = queue.pop(0)
+                        attempts = [first_attempt(trial) for trial in unit]
+                        running[submit(unit, attempts)] = (unit, attempts, 0)
+                    if not running:  # SIGUSR1 came before anything started
+                        continue
+                    ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
+                    for ref in ready:
+                        unit, attempts, tries = running.pop(ref)
+                        try:
+                            records = [store_trial(record, out / "trials" / record["trial"])
+                                       for record in ray.get(ref)]
+                        except ray.exceptions.RayError as error:  # the worker or its node died: nothing came back
+                            records = [{"trial": t.name, "arm": t.arm, "seed": t.seed, "attempt": a,
+                                        "status": "failed", "error": f"{type(error).__name__}: {error}"[:2000]}
+                                       for t, a in zip(unit, attempts)]
+                        counts["done"] += sum(record["status"] == "done" for record in records)
+                        failed = [(t, a, r) for t, a, r in zip(unit, attempts, records) if r["status"] != "done"]
+                        failures += [record for _, _, record in failed]
+                        if failed and tries < retries and not draining.is_set():  # a group's failed trials, as one
+                            again, next_attempts = [t for t, _, _ in failed], [a + 1 for _, a, _ in failed]
+                            running[submit(again, next_attempts)] = (again, next_attempts, tries + 1)
+                        else:
+                            counts["failed"] += len(failed)
+                    live.update(_progress(counts, running, draining.is_set()))
+            if not console.is_terminal:  # rich leaves the table's last line open when it does not refresh in place
+                console.line()
+            counts["not_started"] = sum(len(unit) for unit in queue)
+        except KeyboardInterrupt:
+            for ref in running:
+                ray.cancel(ref, force=True)
+            print(f"interrupted: {counts['done'] + counts['skipped']} finished trials kept in {out}; "
+                  "run the same command again to resume", file=sys.stderr)
+            raise
+        finally:
+            if failures:
+                with open(out / "failures.jsonl", "a") as log:
+                    for record in failures:
+                        log.write(json.dumps(record) + "\n")
+            ray.shutdown()
     return counts
 
 

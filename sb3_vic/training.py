@@ -10,10 +10,8 @@ TensorBoard logging, periodic atomic checkpoints and a clean stop on SIGINT or S
 from __future__ import annotations
 
 import inspect
-import signal
-import threading
-from collections.abc import Callable, Iterator
-from contextlib import ExitStack, closing, contextmanager
+from collections.abc import Callable
+from contextlib import ExitStack, closing
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -35,6 +33,7 @@ from sb3_vic.callbacks import ImpedanceFigureCallback, ImpedanceLoggerCallback
 from sb3_vic.config import ConfigError, entry_for, load_config, packaged_config, parse_value
 from sb3_vic.policies import MlpPolicy
 from sb3_vic.registration import id_defaults, resolve_env_id, robot_class, split_module
+from sb3_vic.signals import stopping_on_signals
 
 NOISE_TYPES = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}
 #: rl_zoo3 keys that name Python objects to import (wrappers, callbacks) or stack frames
@@ -322,25 +321,6 @@ class OpenRun:
         else:
             save_checkpoint(self.model, self.run_dir)
         return finished
-
-
-@contextmanager
-def stopping_on_signals(stops: list[Any]) -> Iterator[None]:
-    """SIGINT and SIGTERM go to every ``stops``' ``handle(signum, frame)`` (a :class:`StopOnSignal` then ends
-    its run at the next env step; a group holds the signal first, :class:`sb3_vic.groups.LockstepSignal`); the
-    handlers before are restored after. Only the main thread may set handlers: elsewhere, nothing is set."""
-    def handle(signum: int, frame: Any) -> None:
-        for stop in stops:
-            stop.handle(signum, frame)
-
-    previous = {}
-    if threading.current_thread() is threading.main_thread():
-        previous = {sig: signal.signal(sig, handle) for sig in (signal.SIGINT, signal.SIGTERM)}
-    try:
-        yield
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
 
 
 def open_run(config: dict[str, Any], run_dir: Path, options: TrainOptions, resume: bool,

@@ -53,7 +53,7 @@ def test_n_envs_2_counts_env_steps_across_both_checkpoints_on_multiples_and_resu
 
 
 @pytest.mark.slow
-def test_sbx_trains_resumes_evaluates_and_export_refuses_it_in_one_line(tmp_path, capsys):
+def test_sbx_trains_resumes_evaluates_and_exports(tmp_path, capsys):
     pytest.importorskip("sbx")
     from sbx import SAC
 
@@ -68,10 +68,8 @@ def test_sbx_trains_resumes_evaluates_and_export_refuses_it_in_one_line(tmp_path
     evaluate(["--model", str(run / "final_model.zip"), "--episodes", "1", "--out", str(tmp_path / "eval")])
     metrics = json.loads((tmp_path / "eval" / "metrics.json").read_text())
     assert "circle_error" in metrics["KukaCircleHeight-VariableGain-v0_1"]["mean"]
-    with pytest.raises(SystemExit) as stop:
-        export([str(run)])
-    assert str(stop.value) == (f"sb3_vic.export: error: {run} was trained with --backend sbx; export reads PyTorch "
-                               "models (--backend sb3)")
+    export([str(run)])  # the arm's default run exports too (its actor rebuilt in PyTorch)
+    assert sorted(p.name for p in (run / "export").iterdir()) == ["policy.json", "policy.onnx", "policy.pt"]
 
 
 @pytest.mark.parametrize("algo", ["ddpg", "tqc", "crossq"])

@@ -146,3 +146,11 @@ def test_the_blocks_run_at_a_tiny_budget_in_the_sites_order(tmp_path):
         result = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, env=env)
         assert result.returncode == 0, (f"{page.relative_to(ROOT)}:{line}: the {language} block failed "
                                         f"({result.returncode}):\n{script}\n{result.stderr[-3000:]}")
+
+
+def test_the_verdicts_page_matches_the_committed_reports():
+    """docs/verdicts.md is generated from the sweeps' stats.json (benchmarks/verdicts.py): a report regenerated or a
+    study added without regenerating the page fails here."""
+    result = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "verdicts.py"), "--check"], cwd=ROOT,
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr

@@ -21,9 +21,9 @@ TINY = ["-n", "300", "--eval-freq", "150", "--eval-episodes", "1", "--no-progres
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     root = tmp_path_factory.mktemp("runs")
-    train(["--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-v0", "-f", str(root), *TINY,
+    train(["--algo", "td3", "--backend", "sb3", "--env", "sb3_vic/Hopper-VariableGain-v0", "-f", str(root), *TINY,
            "--env-kwargs", "episode_duration:1.0"])
-    train(["--algo", "ddpg", "--env", "sb3_vic/Hopper-FixedGain-v0", "-f", str(root), *TINY,
+    train(["--algo", "ddpg", "--backend", "sb3", "--env", "sb3_vic/Hopper-FixedGain-v0", "-f", str(root), *TINY,
            "--env-kwargs", "episode_duration:1.0"])
     train(["--algo", "td3", "--backend", "sb3", "--env", "sb3_vic/KukaCircleHeight-VariableGain-v0", "-f", str(root),
            *TINY,
@@ -147,7 +147,8 @@ def test_another_task_takes_its_own_uncertainty_not_the_runs(runs):
 
 
 def test_compare_of_ids_with_different_terms_and_of_two_robots(runs, tmp_path, capsys):
-    train(["--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-Tracking-v0", "-f", str(tmp_path), *TINY,
+    train(["--algo", "td3", "--backend", "sb3",
+           "--env", "sb3_vic/Hopper-VariableGain-Tracking-v0", "-f", str(tmp_path), *TINY,
            "--eval-freq", "-1", "--env-kwargs", "episode_duration:0.5"])
     tracked = tmp_path / "td3" / "Hopper-VariableGain-Tracking-v0_1" / "final_model.zip"
     evaluate(["--model", str(runs["hopper"] / "final_model.zip"), "--compare", str(tracked), "--episodes", "1",

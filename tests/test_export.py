@@ -29,13 +29,17 @@ CASES = {  # name: (id, env kwargs, hyperparameters)
                               {"algo": "sac"}),
     "arm-variable-incremental": ("KukaCircle-VariableGain-v0", {"target_map": "incremental", "target_span": 0.05},
                                  {}),
+    # the defaults' backend (SBX): the actor rebuilt in PyTorch from the JAX parameters
+    "hopper-variable-sbx": ("Hopper-VariableGain-v0", {}, {"backend": "sbx"}),
+    "arm-variable-sbx-sac": ("KukaCircleHeight-VariableGain-v0", {}, {"algo": "sac", "backend": "sbx"}),
 }
 
 
 def trained_run(tmp_path, name):
     env_id, env_kwargs, hyperparams = CASES[name]
-    algo = hyperparams.pop("algo", "td3") if "algo" in hyperparams else "td3"
-    config = run_config(algo, env_id, seed=0, env_kwargs=env_kwargs,
+    hyperparams = dict(hyperparams)
+    algo, backend = hyperparams.pop("algo", "td3"), hyperparams.pop("backend", "sb3")
+    config = run_config(algo, env_id, seed=0, env_kwargs=env_kwargs, backend=backend,
                         overrides={"n_timesteps": 300, "learning_starts": 100, "batch_size": 32, **hyperparams})
     run = tmp_path / name
     train(config, run, TrainOptions(eval_freq=-1, checkpoint_freq=-1, progress_bar=False))

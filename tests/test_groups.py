@@ -273,3 +273,23 @@ def test_seeds_per_process_is_refused_for_a_learner_that_cannot_group(tmp_path):
     with pytest.raises(ConfigError, match="seeds_per_process 2 asks for seeds trained in one process, "
                                           "which only .* can do, not td3 on sb3"):
         load_sweep(path)
+
+
+def test_an_sbx_release_outside_the_tested_bound_is_refused_in_one_line():
+    """groups calls SBX's private _train: a minor release may change it, so --seeds refuses a release it was not
+    tested on instead of training wrong; the bound is pyproject.toml's."""
+    import re
+    from pathlib import Path
+
+    from sb3_vic.groups import SBX_SUPPORTED, check_sbx_version, sbx_version
+
+    low, high = SBX_SUPPORTED
+    pyproject = (Path(__file__).resolve().parents[1] / "pyproject.toml").read_text()
+    assert set(re.findall(r'"sbx-rl([^"]*)"', pyproject)) == {f">={low},<{high}"}
+    check_sbx_version(sbx_version())  # what CI installs lies inside the bound
+    for outside in ("0.27.1", high, "1.0.0"):
+        with pytest.raises(ConfigError, match=rf"^--seeds needs sbx-rl>={low},<{high}, .* but sbx-rl {outside} is "
+                                              r"installed: pip install"):
+            check_sbx_version(outside)
+    with pytest.raises(ConfigError, match="SBX, which is not installed"):
+        check_sbx_version(None)

@@ -162,7 +162,8 @@ def test_divergence_truncates_with_a_flag_and_training_goes_on(tmp_path):
     _, rewards, infos = rollout(env, np.ones((100, 2)))
     assert infos[-1]["diverged"] and len(rewards) < 100
     assert not any(info["diverged"] for info in infos[:-1])
-    main(["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "-n", "300", "-f", str(tmp_path), *FAST,
+    main(["--algo", "td3", "--backend", "sb3",
+          "--env", "sb3_vic/Hopper-Torque-v0", "-n", "300", "-f", str(tmp_path), *FAST,
           "divergence_velocity:2.0"])
     run = tmp_path / "td3" / "Hopper-Torque-v0_1"
     events = EventAccumulator(str(next(run.glob("events.out.tfevents.*"))))
@@ -182,7 +183,7 @@ def wait_until(condition, proc: subprocess.Popen) -> None:
 
 @pytest.mark.parametrize("signum, normalize", [(signal.SIGINT, False), (signal.SIGTERM, True)])
 def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normalize):
-    proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env",
+    proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--backend", "sb3", "--env",
                              "sb3_vic/Hopper-VariableGain-v0", "-n", "2000", "-f", str(tmp_path), *FAST[:3],
                              "--hyperparams", "learning_starts:100", "batch_size:32", f"normalize:{normalize}",
                              *FAST[-2:]],
@@ -225,7 +226,7 @@ def test_signal_saves_a_checkpoint_and_resume_continues(tmp_path, signum, normal
 @pytest.mark.slow
 def test_a_killed_run_resumes_from_its_latest_periodic_checkpoint(tmp_path):
     """SIGKILL (as an OOM kill or a power cut) gives no chance to save: only the periodic checkpoint survives."""
-    proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env",
+    proc = subprocess.Popen([sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--backend", "sb3", "--env",
                              "sb3_vic/Hopper-VariableGain-v0", "-n", "1500", "-f", str(tmp_path), "--no-progress",
                              "--checkpoint-freq", "500", "--eval-freq", "250", "--eval-episodes", "1",
                              "--hyperparams", "learning_starts:100", "batch_size:32",
@@ -255,7 +256,8 @@ def header_index(csv: Path, column: str) -> int:
 
 
 def test_resume_of_a_finished_run_is_refused(tmp_path):
-    main(["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "-n", "200", "-f", str(tmp_path), *FAST])
+    main(["--algo", "td3", "--backend", "sb3",
+          "--env", "sb3_vic/Hopper-Torque-v0", "-n", "200", "-f", str(tmp_path), *FAST])
     result = cli("--resume", str(tmp_path / "td3" / "Hopper-Torque-v0_1"))
     assert result.returncode != 0 and "has no checkpoint to resume from (it finished)" in result.stderr
 
@@ -264,7 +266,8 @@ def test_resume_of_a_finished_run_is_refused(tmp_path):
 def test_same_seed_gives_identical_first_updates(tmp_path):
     params = []
     for folder in ("a", "b"):
-        main(["--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-Tracking-v0", "-n", "300", "--seed", "5",
+        main(["--algo", "td3", "--backend", "sb3",
+              "--env", "sb3_vic/Hopper-VariableGain-Tracking-v0", "-n", "300", "--seed", "5",
               "-f", str(tmp_path / folder), *FAST])
         model = TD3.load(tmp_path / folder / "td3" / "Hopper-VariableGain-Tracking-v0_1" / "final_model.zip")
         params.append([p.detach().clone() for p in model.policy.parameters()])
@@ -275,7 +278,8 @@ def test_same_seed_gives_identical_first_updates(tmp_path):
 
 
 def test_a_malformed_run_config_is_reported_as_malformed_with_its_file_and_line(tmp_path):
-    main(["--algo", "td3", "--env", "sb3_vic/Hopper-Torque-v0", "-n", "200", "-f", str(tmp_path), *FAST])
+    main(["--algo", "td3", "--backend", "sb3",
+          "--env", "sb3_vic/Hopper-Torque-v0", "-n", "200", "-f", str(tmp_path), *FAST])
     run = tmp_path / "td3" / "Hopper-Torque-v0_1"
     (run / "config.yml").write_text("algo: td3\nenv_id: [unclosed\n")
     for result in (cli("--resume", str(run)),

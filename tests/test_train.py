@@ -26,7 +26,8 @@ SHORT = ["-n", "400", "--eval-freq", "200", "--eval-episodes", "1", "--no-progre
 
 @pytest.mark.parametrize("algo", ["td3", "ddpg"])
 def test_short_training_writes_models_evaluations_config_and_tensorboard(tmp_path, algo):
-    main(["--algo", algo, "--env", "sb3_vic/Hopper-VariableGain-v0", "-f", str(tmp_path), "--seed", "3", *SHORT,
+    main(["--algo", algo, "--backend", "sb3",
+          "--env", "sb3_vic/Hopper-VariableGain-v0", "-f", str(tmp_path), "--seed", "3", *SHORT,
           "--env-kwargs", "episode_duration:0.5"])
     run = tmp_path / algo / "Hopper-VariableGain-v0_1"
     for name in ("final_model.zip", "best_model.zip", "evaluations.npz", "config.yml", "progress.csv"):
@@ -50,7 +51,7 @@ def test_short_training_writes_models_evaluations_config_and_tensorboard(tmp_pat
 
 def test_runs_are_never_overwritten_and_models_load(tmp_path):
     for _ in range(2):
-        main(["--algo", "td3", "--env", "Hopper-FixedGain-Tracking-v0", "-f", str(tmp_path), *SHORT,
+        main(["--algo", "td3", "--backend", "sb3", "--env", "Hopper-FixedGain-Tracking-v0", "-f", str(tmp_path), *SHORT,
               "--eval-freq", "-1", "--env-kwargs", "kp:3.0"])
     runs = sorted(p.name for p in (tmp_path / "td3").iterdir())
     assert runs == ["Hopper-FixedGain-Tracking-v0_1", "Hopper-FixedGain-Tracking-v0_2"]
@@ -63,8 +64,8 @@ def test_runs_are_never_overwritten_and_models_load(tmp_path):
 def test_runs_started_at_once_get_a_folder_each(tmp_path):
     """Two CLI runs started together both pick ``_1`` and build their models; the first to write
     its config.yml keeps the folder and the other moves on to ``_2`` (it used to write into ``_1`` too)."""
-    command = [sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--env", "Hopper-Torque-v0", "-f", str(tmp_path),
-               *SHORT, "--eval-freq", "-1"]
+    command = [sys.executable, "-m", "sb3_vic.train", "--algo", "td3", "--backend", "sb3", "--env", "Hopper-Torque-v0",
+               "-f", str(tmp_path), *SHORT, "--eval-freq", "-1"]
     runs = [subprocess.Popen([*command, "--seed", str(seed)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              text=True) for seed in (1, 2)]
     outcomes = [run.communicate() for run in runs]  # waits for both to exit, however loaded the machine
@@ -158,7 +159,8 @@ def test_cli_errors_are_one_line_without_traceback(args, message, tmp_path):
 
 def test_zero_evaluation_episodes_are_refused(tmp_path):
     """They gave NaN evaluations and numpy warnings, silently."""
-    result = run_cli("--algo", "td3", "--env", "Hopper-Torque-v0", "--eval-episodes", "0", "-f", str(tmp_path))
+    result = run_cli("--algo", "td3", "--backend", "sb3",
+                     "--env", "Hopper-Torque-v0", "--eval-episodes", "0", "-f", str(tmp_path))
     assert result.returncode == 2 and "--eval-episodes must be >= 1, got 0" in result.stderr
     assert not any(tmp_path.iterdir())
 
@@ -172,7 +174,8 @@ def test_refused_hyperparameters_raise_value_error_from_python(tmp_path):
 def test_config_without_the_id_names_close_matches(tmp_path):
     conf = tmp_path / "mine.yml"
     conf.write_text("sb3_vic/Hopper-VariableGain-Tracking-v0:\n  n_timesteps: 100\n")
-    result = run_cli("--algo", "td3", "--env", "sb3_vic/Hopper-VariableGain-v0", "--conf-file", str(conf))
+    result = run_cli("--algo", "td3", "--backend", "sb3",
+                     "--env", "sb3_vic/Hopper-VariableGain-v0", "--conf-file", str(conf))
     assert result.returncode != 0 and "Traceback" not in result.stderr
     assert f"{conf} has no entry for sb3_vic/Hopper-VariableGain-v0; close matches: " \
            "sb3_vic/Hopper-VariableGain-Tracking-v0" in result.stderr
@@ -228,23 +231,27 @@ def test_the_default_budget_is_announced_with_the_time_it_takes_here():
     args = build_parser().parse_args(["--env", "sb3_vic/Hopper-VariableGain-v0"])
     config, notes = resolve_config(args)
     steps = int(config["hyperparams"]["n_timesteps"])
-    minutes = robot_class("sb3_vic/Hopper-VariableGain-v0").default_run_minutes["sb3"]
+    minutes = robot_class("sb3_vic/Hopper-VariableGain-v0").default_run_minutes[config["backend"]]
     assert notes[-1] == f"budget: {steps} env steps, from td3.yml; about {minutes:.0f} minutes on a 2-core CPU " \
                         "(-n to change it)"
     args = build_parser().parse_args(["--env", "sb3_vic/Hopper-VariableGain-v0", "-n", "500"])
     assert not any(note.startswith("budget") for note in resolve_config(args)[1])
 
 
-def test_without_sbx_the_arm_falls_back_to_sb3_and_says_how_to_get_sbx(monkeypatch):
+@pytest.mark.parametrize("env_id", ["sb3_vic/KukaCircleHeight-VariableGain-v0", "sb3_vic/Hopper-VariableGain-v0"])
+def test_without_sbx_each_robot_falls_back_to_sb3_and_says_how_to_get_sbx(monkeypatch, env_id):
+    """The base install (no JAX) still trains: the hopper's and the arm's default backend is SBX where installed."""
     from sb3_vic import algos
 
+    assert robot_class(env_id).default_backend == "sbx"
     monkeypatch.setattr(algos, "sbx_installed", lambda: False)
-    backend, reason = algos.default_backend("sb3_vic/KukaCircleHeight-VariableGain-v0")
+    backend, reason = algos.default_backend(env_id)
     assert backend == "sb3" and 'pip install "sb3_vic[sbx]"' in reason
 
 
 def test_an_explicit_algo_overrides_the_default_and_resume_keeps_the_recorded_one(tmp_path):
-    main(["--algo", "ddpg", "--env", "sb3_vic/Hopper-Torque-v0", *SHORT, "--eval-freq", "-1", "-f", str(tmp_path),
+    main(["--algo", "ddpg", "--backend", "sb3",
+          "--env", "sb3_vic/Hopper-Torque-v0", *SHORT, "--eval-freq", "-1", "-f", str(tmp_path),
           "--env-kwargs", "episode_duration:0.2", "--checkpoint-freq", "200"])
     run = tmp_path / "ddpg" / "Hopper-Torque-v0_1"
     # as if a 600-step run had been killed after its checkpoint at step 400

@@ -9,9 +9,9 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import Figure
 
 from sb3_vic import plots
-from sb3_vic.plots import plt  # pyplot, after plots selects the offscreen backend
-from sb3_vic.envs.base import command_keys
+from sb3_vic.commands import command_keys
 from sb3_vic.evaluation import episode_metrics, rollout
+from sb3_vic.plots import plt  # pyplot, after plots selects the offscreen backend
 
 TEXT_FORMATS = ("stdout", "log", "json", "csv")  # a figure or histogram goes to TensorBoard only
 

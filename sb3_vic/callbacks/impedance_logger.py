@@ -7,7 +7,7 @@ from collections import defaultdict
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
-from sb3_vic.envs.base import command_keys
+from sb3_vic.commands import command_keys
 
 
 class ImpedanceLoggerCallback(BaseCallback):

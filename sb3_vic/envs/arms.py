@@ -91,7 +91,9 @@ class Arm:
 
     def __post_init__(self) -> None:
         """One-line ValueErrors, at definition, for what would break the task later: the URDF, the end effector,
-        the joint count against the gains and posture, the fixed joints and a table out of reach."""
+        the joint count against the gains and posture, the fixed joints and a table out of reach (beyond an upper
+        bound of the reach: the sum of the joints' offsets plus the tool, so a table barely inside it is let
+        through, and ``python -m sb3_vic.scripted`` is the exact check)."""
         urdf = _read_urdf(str(self.urdf_path))
         if self.end_effector not in urdf["links"]:
             raise ValueError(f"the end effector {self.end_effector!r} is not a link of {self.urdf_path}; its links are "
@@ -111,7 +113,9 @@ class Arm:
                                  max(self.max_table_height.values()) - self.base_position[2]))
             if far > reach:
                 raise ValueError(f"{self.name}: the circle at ({cx}, {cy}) m, radius {radius} m, lies {far:.2f} m from "
-                                 f"the base at {self.base_position}, beyond the arm's {reach:.2f} m reach")
+                                 f"the base at {self.base_position}, beyond the arm's {reach:.2f} m reach (an upper "
+                                 "bound: the sum of its joints' offsets plus the tool; a circle inside it may still "
+                                 "be out of reach with the tool pointing down, which the scripted reference shows)")
 
     def controls(self) -> dict[str, dict[str, Any]]:
         """``control_defaults``, or the KUKA's recipe on this arm's gains: targets ``q + a * 0.1`` rad and ``x + a

@@ -18,7 +18,7 @@ torque and adds joint friction; ``info["tau"]`` is the motor's torque at the las
 A robot with a task space (``task_axes``) also takes the task-space command ``{x_des, kx, dx}``
 (:mod:`sb3_vic.envs.task_space`), whose law is re-evaluated at every physics step from PyBullet's
 Jacobian and then passes the same limits; its ``info`` then carries ``x_des``, ``kx``, ``dx`` and the
-measured task coordinates ``x`` in place of ``q_des``, ``kp`` and ``kd`` (:func:`command_keys`).
+measured task coordinates ``x`` in place of ``q_des``, ``kp`` and ``kd`` (:mod:`sb3_vic.commands`).
 """
 
 from __future__ import annotations
@@ -35,27 +35,11 @@ import numpy as np
 import pybullet as p
 from gymnasium import spaces
 
+from sb3_vic.commands import COMMAND_KEY_SET, COMMAND_KEYS, TASK_COMMAND_KEY_SET, TASK_COMMAND_KEYS, is_task_space
 from sb3_vic.envs.actuators import ActuatorDraw, ActuatorModel
-from sb3_vic.envs.task_space import (
-    FORMS,
-    TASK_COMMAND_KEY_SET,
-    TASK_COMMAND_KEYS,
-    HeldTaskCommand,
-    TaskSpaceLaw,
-    task_torque,
-)
+from sb3_vic.envs.task_space import FORMS, HeldTaskCommand, TaskSpaceLaw, task_torque
 
 IDEAL_ACTUATOR = ActuatorDraw()
-
-COMMAND_KEYS = ("q_des", "kp", "kd", "tau_ff")
-COMMAND_KEY_SET = frozenset(COMMAND_KEYS)
-
-
-def command_keys(info: dict[str, Any]) -> tuple[str, str, str, str]:
-    """The keys of a step's ``info`` (or a command) that hold its family's target, stiffness, damping and
-    measured position: ``("x_des", "kx", "dx", "x")`` for a task-space command, ``("q_des", "kp", "kd", "q")``
-    for a joint one."""
-    return ("x_des", "kx", "dx", "x") if "kx" in info else ("q_des", "kp", "kd", "q")
 
 
 #: pybullet's GUI needs a display: without one, "human" is not offered (gymnasium's checkers then skip it)
@@ -461,7 +445,7 @@ class ImpedanceEnv(gym.Env[np.ndarray, dict[str, np.ndarray]]):
 
     def _info(self) -> dict[str, Any]:
         c = self._command
-        if "kx" in c:
+        if is_task_space(c):
             command = {"x_des": c["x_des"], "kx": c["kx"], "dx": c["dx"], "x": self.measured_x}
         else:
             command = {"q_des": c["q_des"], "kp": c["kp"], "kd": c["kd"]}

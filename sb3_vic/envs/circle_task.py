@@ -16,6 +16,7 @@ import numpy as np
 import pybullet as p
 from gymnasium import spaces
 
+from sb3_vic.commands import is_task_space
 from sb3_vic.envs.arms import SPHERE_TOOL_RADIUS, TOOLS, Arm
 from sb3_vic.envs.base import ImpedanceEnv
 from sb3_vic.envs.checks import nonnegative, ordered_pair
@@ -462,7 +463,7 @@ class ArmCircleEnv(ImpedanceEnv):
 
         first = next(iter(episodes.values()))
         figures = {"table_force.png": plots.table_force(episodes, dt, first[0]["target_force"])}
-        if "kx" in first[0]:
+        if is_task_space(first[0]):
             figures["impedance_profile.png"] = plots.impedance_profile(first, dt, list(cls.joint_names),
                                                                        list(cls.task_axes))
         return figures

@@ -12,7 +12,8 @@ import numpy as np
 import pybullet as p
 from gymnasium import spaces
 
-from sb3_vic.envs.base import ImpedanceEnv, command_keys
+from sb3_vic.commands import command_keys
+from sb3_vic.envs.base import ImpedanceEnv
 from sb3_vic.envs.checks import nonnegative, ordered_pair
 
 SEGMENT_LENGTH = 0.16  # m, hip to knee and knee to foot centre
@@ -148,9 +149,12 @@ class HopperEnv(ImpedanceEnv):
     #: gap's (about 2 % of the 2.5 Nm motors); the reality gap's 4 ms delay and 80 % motor lie outside these
     actuator_randomization = {"delay_range": (0, 3), "strength_range": (0.9, 1.1), "coulomb_range": (0.0, 0.05),
                               "viscous_range": (0.0, 0.005)}
-    #: the default command's median over seeds 20-22 (18-27 min) beside another training and the test suite, on
-    #: this project's 2-core CPU machine (benchmarks/results/defaults_check/)
-    default_run_minutes = {"sb3": 22.0}
+    #: SBX's TD3 trains the hopper about 1.6x faster than SB3's, and its seeds scored at least as well in the 30-seed
+    #: study (P(SBX > SB3) = 0.66 [0.42, 0.87] for variable gain); without SBX the hopper trains on SB3 and says so
+    default_backend = "sbx"
+    #: the default command's median beside another training, on this project's 2-core CPU machine: SB3 over seeds
+    #: 20-24 (18-27 min), SBX over seeds 40-44 (benchmarks/results/defaults_check/)
+    default_run_minutes = {"sbx": 10.7, "sb3": 20.2}
     #: the foot's centre relative to the hip in the leg's plane (world x forward, z up; m)
     task_axes = ("x", "z")
     task_frame = ("the foot's centre minus the hip axis's point, in the world's x (forward) and z (up), m; the leg "

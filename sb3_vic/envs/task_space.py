@@ -28,8 +28,6 @@ from typing import NamedTuple
 
 import numpy as np
 
-TASK_COMMAND_KEYS = ("x_des", "kx", "dx")
-TASK_COMMAND_KEY_SET = frozenset(TASK_COMMAND_KEYS)
 FORMS = ("plain", "operational")
 
 

@@ -38,7 +38,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from sb3_vic.envs.base import COMMAND_KEY_SET
+from sb3_vic.commands import COMMAND_KEY_SET
 
 TARGET_MAPS = ("range", "nominal", "relative", "incremental")
 

@@ -8,6 +8,7 @@ import gymnasium as gym
 import numpy as np
 from stable_baselines3.common.env_util import unwrap_wrapper
 
+from sb3_vic.commands import is_task_space
 from sb3_vic.wrappers.control import ImpedanceAction
 
 
@@ -46,7 +47,7 @@ class TrajectoryTrackingReward(gym.Wrapper, gym.utils.RecordConstructorArgs):
         obs, reward, terminated, truncated, info = self.env.step(action)
         if info["diverged"]:
             tracking = 0.0
-        elif "kx" in info:
+        elif is_task_space(info):
             axes = info["commanded_axes"]
             tracking = -self.k * float(np.sum((info["x_des"][axes] - info["x"][axes]) ** 2))
         else:
