@@ -42,6 +42,16 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.type_aliases import TrainFreq, TrainFrequencyUnit
 
 from sb3_vic.config import ConfigError
+from sb3_vic.sbx_internals import (
+    answering_predict,
+    count_updates,
+    last_observation,
+    progress_remaining,
+    replay_normalizer,
+    setup_learn,
+    train_step,
+    updates_done,
+)
 
 #: (algo, backend) pairs that train in groups: SBX's learners whose ``_train`` is grouped here
 GROUPABLE = (("td3", "sbx"), ("ddpg", "sbx"), ("sac", "sbx"))
@@ -169,7 +179,7 @@ class Group:
         """Every seed's exploring action for its ``_last_obs``, shape (K, n_envs, action dim), as SBX's
         ``predict(obs, deterministic=False)`` gives it (before SB3 adds action noise); only the ``acting``
         seeds (a mask of K) advance their exploration keys."""
-        observations = np.stack([model.policy.prepare_obs(model._last_obs)[0] for model in self.models])
+        observations = np.stack([model.policy.prepare_obs(last_observation(model))[0] for model in self.models])
         actions, self.explore_keys = self._act(self.states[1].params, observations, self.explore_keys, acting)
         policy = self.models[0].policy
         actions = np.asarray(actions)
@@ -213,7 +223,7 @@ class Group:
 
     def _static(self, model: OffPolicyAlgorithm, gradient_steps: int) -> tuple:
         """What ``_train`` takes as compile-time constants and scalars, as SBX's ``train`` passes them."""
-        offset = (model._n_updates + 1) % model.policy_delay
+        offset = (updates_done(model) + 1) % model.policy_delay
         if self.sac:
             return gradient_steps, model.policy_delay, offset, model.tau, float(model.target_entropy)
         return (gradient_steps, model.policy_delay, offset, model.tau, model.target_policy_noise,
@@ -223,17 +233,17 @@ class Group:
         import jax
         import jax.numpy as jnp
 
-        cls = type(self.models[0])
+        train = train_step(type(self.models[0]))
         if self.sac:
             gradient_steps, delay, offset, tau, entropy = static
 
             def one(data: Any, states: tuple) -> Any:
-                return cls._train(tau, entropy, gradient_steps, data, delay, offset, *states)
+                return train(tau, entropy, gradient_steps, data, delay, offset, *states)
         else:
             gradient_steps, delay, offset, tau, noise, clip = static
 
             def one(data: Any, states: tuple) -> Any:
-                return cls._train(tau, gradient_steps, data, delay, offset, noise, clip, *states)
+                return train(tau, gradient_steps, data, delay, offset, noise, clip, *states)
 
         @jax.jit
         def update(states: tuple, data: Any, mask: jax.Array) -> tuple:
@@ -247,7 +257,7 @@ class Group:
         """SAC's ``_update_learning_rate`` of the actor and critic, on the stacked optimiser states."""
         actor_rates, critic_rates = [], []
         for k, model in enumerate(self.models):
-            actor = model.lr_schedule(model._current_progress_remaining)
+            actor = model.lr_schedule(progress_remaining(model))
             critic = model.initial_qf_learning_rate or actor
             actor_rates.append(actor)
             critic_rates.append(critic)
@@ -262,8 +272,7 @@ class Group:
         names = ("actor_loss", "critic_loss") + (("ent_coef_loss", "ent_coef") if self.sac else ())
         for k in chosen:
             model = self.models[k]
-            model._n_updates += gradient_steps
-            model.logger.record("train/n_updates", model._n_updates, exclude="tensorboard")
+            model.logger.record("train/n_updates", count_updates(model, gradient_steps), exclude="tensorboard")
             for name, values in zip(names, losses):
                 model.logger.record(f"train/{name}", float(values[k]))
 
@@ -309,7 +318,7 @@ def check_lockstep(model: OffPolicyAlgorithm) -> None:
     if model.train_freq.unit != TrainFrequencyUnit.STEP:
         raise ConfigError(f"a group trains after a number of steps, not episodes: train_freq {model.train_freq} "
                           "cannot be grouped; give it in steps")
-    if model.use_sde or getattr(model, "param_resets", None) or not isinstance(model._last_obs, np.ndarray):
+    if model.use_sde or getattr(model, "param_resets", None) or not isinstance(last_observation(model), np.ndarray):
         raise ConfigError("a group does not train gSDE, param_resets or dict observations; train those seeds alone")
 
 
@@ -389,7 +398,7 @@ def learn_in_lockstep(members: list[Member], between_steps: Callable[[], None] =
                 if not member.running:
                     continue
                 model = member.model
-                with numpy_random(member.random_state), _answered(model, actions[k] if acting[k] else None):
+                with numpy_random(member.random_state), answering_predict(model, actions[k] if acting[k] else None):
                     rollout = model.collect_rollouts(model.env, train_freq=one_step, action_noise=model.action_noise,
                                                      callback=member.callback, learning_starts=model.learning_starts,
                                                      replay_buffer=model.replay_buffer, log_interval=4)
@@ -419,33 +428,11 @@ def sample_batch(model: OffPolicyAlgorithm, gradient_steps: int) -> Any:
     """``model``'s replay batch for ``train(gradient_steps)``, as SBX's ``train`` samples and converts it."""
     from sbx.common.type_aliases import ReplayBufferSamplesNp
 
-    data = model.replay_buffer.sample(model.batch_size * gradient_steps, env=model._vec_normalize_env)
+    data = model.replay_buffer.sample(model.batch_size * gradient_steps, env=replay_normalizer(model))
     discounts = (np.full((model.batch_size * gradient_steps,), model.gamma, dtype=np.float32)
                  if data.discounts is None else data.discounts.numpy().flatten())
     return ReplayBufferSamplesNp(data.observations.numpy(), data.actions.numpy(), data.next_observations.numpy(),
                                  data.dones.numpy().flatten(), data.rewards.numpy().flatten(), discounts)
-
-
-@contextmanager
-def _answered(model: OffPolicyAlgorithm, action: np.ndarray | None) -> Iterator[None]:
-    """``model.predict`` answers its first exploring call for ``model._last_obs`` with ``action`` (the group's
-    batched one) and every other call as usual (an evaluation inside the same step predicts deterministically)."""
-    if action is None:
-        yield
-        return
-    original = model.predict
-
-    def predict(observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False) -> Any:
-        if not deterministic and observation is model._last_obs:
-            del model.predict
-            return action, state
-        return original(observation, state, episode_start, deterministic)
-
-    model.predict = predict
-    try:
-        yield
-    finally:
-        model.__dict__.pop("predict", None)
 
 
 def replay_bytes_estimate(config: dict[str, Any]) -> int:
@@ -519,8 +506,7 @@ def train_group(members: list[tuple[dict[str, Any], Path]], options: Any, resume
         opened, lockstep = [], []
         for config, run_dir in members:
             run = open_run(config, run_dir, options, resume, stack)
-            total, callback = run.model._setup_learn(run.steps_left, run.callback,
-                                                     reset_num_timesteps=not run.resumed)
+            total, callback = setup_learn(run.model, run.steps_left, run.callback, not run.resumed)
             opened.append(run)
             lockstep.append(Member(run.model, callback, total, [np.random.get_state()]))
         held = LockstepSignal([run.stop for run in opened])
