@@ -64,6 +64,12 @@ def test_every_page_is_in_the_site_and_the_site_builds_with_warnings_as_errors(t
     result = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(tmp_path / "site")],
                             cwd=ROOT, capture_output=True, text=True, env={**os.environ, "NO_MKDOCS_2_WARNING": "1"})
     assert result.returncode == 0, result.stderr[-3000:]
+    inline_lists = []  # a list without a blank line before it renders as one paragraph of "- ..." text
+    for page in (tmp_path / "site").rglob("*.html"):
+        for paragraph in re.findall(r"<p>(.*?)</p>", page.read_text(), flags=re.S):
+            if re.search(r"(^|\n)\s*(- |\d+\. )\S", paragraph):
+                inline_lists.append(f"{page.relative_to(tmp_path / 'site')}: {paragraph[:80]!r}")
+    assert not inline_lists, "lists rendered as paragraphs (add a blank line before them):\n" + "\n".join(inline_lists)
 
 
 def test_every_link_and_image_resolves():
