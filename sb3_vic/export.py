@@ -49,7 +49,7 @@ from sb3_vic import runs
 from sb3_vic.algos import algo_class
 from sb3_vic.config import ConfigError
 from sb3_vic.registration import resolve_env_id, variant_of
-from sb3_vic.wrappers import CartesianFixedGain, CartesianTargets, FixedGainPD, PositionTargets, VariableGainPD
+from sb3_vic.wrappers import CartesianTargets
 from sb3_vic.wrappers.control import ImpedanceAction
 
 OUTPUTS = ("q_des", "kp", "kd", "tau_ff")
@@ -61,11 +61,14 @@ BASE_OF_MAP = {"relative": "measured joint positions, rad",
 
 
 class ImpedancePolicy(nn.Module):
-    """Observation normalisation, a deterministic actor and an impedance map, as one module.
+    """Observation normalisation, a deterministic actor and the parametrisation's map, as one module:
+    ``(obs, base) -> command``. The map is the wrapper's own (``control.command_map``, :mod:`sb3_vic.wrappers.maps`),
+    run on float64 tensors: the joint command ``(q_des, kp, kd, tau_ff)`` of the measured joint positions (or the
+    previous ``q_des``), or the task-space command ``(x_des, kx, dx)`` of the measured task coordinates.
 
     Args:
         actor: maps a normalised float32 observation batch to actions in ``[-1, 1]``.
-        control: the env's parametrisation wrapper, whose map is copied (float64).
+        control: the env's parametrisation wrapper.
         obs_mean: VecNormalize's running mean, or None for no normalisation.
         obs_var: VecNormalize's running variance, or None.
         clip_obs: VecNormalize's clip.
@@ -82,29 +85,10 @@ class ImpedancePolicy(nn.Module):
         self.register_buffer("obs_mean", torch.as_tensor(mean, dtype=torch.float64))
         self.register_buffer("obs_std", torch.as_tensor(std, dtype=torch.float64))
         self.clip_obs = float(clip_obs)
-        n = control.n_joints
-        self.n = n
-        f64 = {"dtype": torch.float64}
-        self.has_targets = isinstance(control, PositionTargets)
-        self.variable = isinstance(control, VariableGainPD)
-        self.relative = self.has_targets and control.target_map in ("relative", "incremental")
-        self.log_scale = self.variable and control.scale == "log"
-        zeros = np.zeros(n)
-        self.register_buffer("q_low", torch.as_tensor(control.q_low, **f64))
-        self.register_buffer("q_high", torch.as_tensor(control.q_high, **f64))
-        self.register_buffer("tau_max", torch.as_tensor(control.tau_max, **f64))
-        self.register_buffer("target_center", torch.as_tensor(getattr(control, "target_center", zeros), **f64))
-        self.register_buffer("target_span", torch.as_tensor(getattr(control, "target_span", zeros), **f64))
-        fixed = isinstance(control, FixedGainPD)
-        self.register_buffer("kp", torch.as_tensor(control.kp if fixed else zeros, **f64))
-        self.register_buffer("kd", torch.as_tensor(control.kd if fixed else zeros, **f64))
-        self.register_buffer("kp_low", torch.as_tensor(control.kp_low if self.variable else np.ones(n), **f64))
-        self.register_buffer("kp_high", torch.as_tensor(control.kp_high if self.variable else np.ones(n), **f64))
-        self.register_buffer("damping", torch.as_tensor(control.damping if self.variable else zeros, **f64))
+        self.map = control.command_map.to_torch()
 
-    def forward(self, obs: torch.Tensor, q: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor,
-                                                                    torch.Tensor]:
-        return self.command(self.act(obs), q)
+    def forward(self, obs: torch.Tensor, base: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        return self.command(self.act(obs), base)
 
     def act(self, obs: torch.Tensor) -> torch.Tensor:
         """The deterministic action in ``[-1, 1]``, float64 ``(batch, action_dim)``, of a raw observation batch."""
@@ -115,69 +99,9 @@ class ImpedancePolicy(nn.Module):
         a = -1.0 + 0.5 * (a + 1.0) * 2.0  # SB3's unscale_action onto the [-1, 1] box, in float32 as SB3 does it
         return torch.clamp(a.to(torch.float64), -1.0, 1.0)
 
-    def command(self, a: torch.Tensor, q: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor,
-                                                                  torch.Tensor]:
-        """``(q_des, kp, kd, tau_ff)`` of an action batch ``a`` in ``[-1, 1]`` and the map's base ``q``."""
-        zeros = 0.0 * q  # read q whatever the map, so that every exported file has both inputs
-        if not self.has_targets:
-            return zeros, zeros, zeros, a * self.tau_max
-        targets = a[:, :self.n]
-        if self.relative:
-            q_des = torch.minimum(torch.maximum(q + targets * self.target_span, self.q_low), self.q_high)
-        else:
-            q_des = self.target_center + targets * self.target_span
-        if not self.variable:
-            return q_des, zeros + self.kp, zeros + self.kd, zeros
-        u = 0.5 * (a[:, self.n:] + 1.0)
-        if self.log_scale:
-            kp = self.kp_low * torch.pow(self.kp_high / self.kp_low, u)
-        else:
-            kp = self.kp_low + u * (self.kp_high - self.kp_low)
-        return q_des, kp, self.damping * torch.sqrt(kp), zeros
-
-
-class CartesianImpedancePolicy(ImpedancePolicy):
-    """An :class:`ImpedancePolicy` whose map is a Cartesian parametrisation's: ``(obs, x) -> (x_des, kx, dx)``
-    over every task axis (the held ones at the nominal pose), float64, shape ``(batch, n_task_axes)``."""
-
-    def __init__(self, actor: nn.Module, control: CartesianTargets, *normalization: Any) -> None:
-        super().__init__(actor, control, *normalization)
-        f64 = {"dtype": torch.float64}
-        self.n = len(control.axes)
-        n_task = len(control.x_nominal)
-        select = np.zeros((self.n, n_task))  # commanded values @ select puts them on their task axes
-        select[np.arange(self.n), control.axes] = 1.0
-        held_x, held_kx = control.x_nominal.copy(), np.zeros(n_task)
-        held_x[control.axes] = 0.0
-        held_kx[control.held] = control.held_kx
-        self.relative = control.target_map in ("relative", "incremental")
-        self.variable = not isinstance(control, CartesianFixedGain)
-        self.log_scale = self.variable and control.scale == "log"
-        fixed_kx = np.zeros(self.n) if self.variable else control.kx
-        low, high = (control.kx_low, control.kx_high) if self.variable else (np.ones(self.n), np.ones(self.n))
-        for name, value in (("select", select), ("held_x", held_x), ("held_kx", held_kx),
-                            ("x_low", control.x_low[control.axes]), ("x_high", control.x_high[control.axes]),
-                            ("x_center", getattr(control, "target_center", np.zeros(self.n))),  # the boxes' centre
-                            ("target_span", control.target_span),
-                            ("kx", fixed_kx), ("kx_low", low), ("kx_high", high), ("damping", control.damping)):
-            self.register_buffer(name, torch.as_tensor(value, **f64))
-
-    def command(self, a: torch.Tensor, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """``(x_des, kx, dx)`` of an action batch ``a`` and the map's base ``x`` (all task axes)."""
-        targets = a[:, :self.n] * self.target_span
-        if self.relative:
-            base = x @ self.select.T
-            targets = torch.minimum(torch.maximum(base + targets, self.x_low), self.x_high)
-        else:
-            targets = self.x_center + targets + 0.0 * x @ self.select.T  # read x whatever the map
-        if self.variable:
-            u = 0.5 * (a[:, self.n:] + 1.0)
-            kx = (self.kx_low * torch.pow(self.kx_high / self.kx_low, u) if self.log_scale
-                  else self.kx_low + u * (self.kx_high - self.kx_low))
-        else:
-            kx = 0.0 * targets + self.kx
-        x_des, stiffness = self.held_x + targets @ self.select, self.held_kx + kx @ self.select
-        return x_des, stiffness, self.damping * torch.sqrt(stiffness)
+    def command(self, a: torch.Tensor, base: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        """The command of an action batch ``a`` in ``[-1, 1]`` and the map's base (``q``, or every task axis' ``x``)."""
+        return self.map.command(a, self.map.base_of(base))
 
 
 class FilteredImpedancePolicy(nn.Module):
@@ -275,10 +199,9 @@ def build_policy(model: Any, env: gym.Env, stats: Any = None) -> ImpedancePolicy
     ``stats`` (VecNormalize)."""
     control = unwrap_wrapper(env, ImpedanceAction)
     normalization = () if stats is None else (stats.obs_rms.mean, stats.obs_rms.var, stats.clip_obs, stats.epsilon)
-    family = CartesianImpedancePolicy if isinstance(control, CartesianTargets) else ImpedancePolicy
     sbx = type(model).__module__.split(".")[0] == "sbx"
     actor = JaxActor(model) if sbx else DeterministicActor(model)
-    policy = family(actor, control, *normalization)
+    policy = ImpedancePolicy(actor, control, *normalization)
     if control.action_filter < 1.0:
         return FilteredImpedancePolicy(policy, control.action_filter, control.observe_filter).eval()
     return policy.eval()
@@ -313,18 +236,13 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
     """``policy.json``: what a robot-side loop needs to run the exported files."""
     robot, control = env.unwrapped, unwrap_wrapper(env, ImpedanceAction)
     task, parametrisation, tracking = variant_of(config["env_id"])
-    gains: dict[str, Any]
-    if isinstance(control, CartesianTargets):
+    command_map = control.command_map
+    if command_map.family == "task":
         return cartesian_description(config, env, normalized)
-    if isinstance(control, FixedGainPD):
-        gains = {"kp": control.kp.tolist(), "kd": control.kd.tolist()}
-    elif isinstance(control, VariableGainPD):
-        gains = {"kp_range": [control.kp_low.tolist(), control.kp_high.tolist()], "kp_scale": control.scale,
-                 "damping_ratio": control.damping.tolist(), "kd": "damping_ratio * sqrt(kp)"}
-    else:
-        gains = {"kp": 0.0, "kd": 0.0, "tau_ff": "a * tau_max"}
-    inputs, outputs = files_io(env, ("q", robot.n_joints, BASE_OF_MAP.get(getattr(control, "target_map", None),
-                                                                          "ignored (any values)")), OUTPUTS)
+    targets = command_map.targets
+    target_map = None if targets is None else targets.name
+    inputs, outputs = files_io(env, ("q", robot.n_joints, BASE_OF_MAP.get(target_map, "ignored (any values)")),
+                               OUTPUTS)
     return {
         "env_id": config["env_id"], "env_kwargs": config.get("env_kwargs", {}), "algo": config["algo"],
         "task": task, "parametrisation": parametrisation, "tracking_reward": tracking,
@@ -333,9 +251,8 @@ def description(config: dict[str, Any], env: gym.Env, normalized: bool) -> dict[
         "physics_dt_s": robot.physics_dt, "physics_rate_hz": 1.0 / robot.physics_dt, "decimation": robot.decimation,
         "policy_rate_hz": 1.0 / robot.dt, "tau_max_nm": robot.tau_max.tolist(),
         "joint_limits_rad": [robot.q_low.tolist(), robot.q_high.tolist()],
-        "target_map": getattr(control, "target_map", None),
-        "target_span_rad": getattr(control, "target_span", np.zeros(0)).tolist() or None,
-        "gains": gains, "observation_normalization_included": normalized,
+        "target_map": target_map, "target_span_rad": None if targets is None else targets.span.tolist(),
+        "gains": command_map.gains_description(), "observation_normalization_included": normalized,
         "action_filter_alpha": control.action_filter, "observe_filter": control.observe_filter,
         "inputs": inputs, "outputs": outputs,
         "law": "tau = clip(kp (q_des - q) - kd dq + tau_ff, -tau_max, tau_max), at physics_rate_hz, the command "
@@ -348,10 +265,6 @@ def cartesian_description(config: dict[str, Any], env: gym.Env, normalized: bool
     robot, control = env.unwrapped, unwrap_wrapper(env, CartesianTargets)
     task, parametrisation, tracking = variant_of(config["env_id"])
     axes = [robot.task_axes[i] for i in control.axes]
-    if isinstance(control, CartesianFixedGain):
-        gains: dict[str, Any] = {"kx": control.kx.tolist()}
-    else:
-        gains = {"kx_range": [control.kx_low.tolist(), control.kx_high.tolist()], "kx_scale": control.scale}
     n_task = len(robot.task_axes)
     base = {"relative": "the measured task coordinates", "incremental": "the previous step's x_des output (the "
             "measured task coordinates at the first step)"}.get(control.target_map, "ignored (any values)")
@@ -381,7 +294,8 @@ def cartesian_description(config: dict[str, Any], env: gym.Env, normalized: bool
         "target_map": control.target_map, "target_span": control.target_span.tolist(),
         "task_workspace": [control.x_low.tolist(), control.x_high.tolist()],
         "held_axes": [robot.task_axes[i] for i in control.held], "held_kx": control.held_kx.tolist(),
-        "x_nominal": control.x_nominal.tolist(), "gains": gains, "damping_ratio": control.damping.tolist(),
+        "x_nominal": control.x_nominal.tolist(), "gains": control.command_map.gains_description(),
+        "damping_ratio": control.damping.tolist(),
         "dx": "damping_ratio * sqrt(kx)", "observation_normalization_included": normalized,
         "action_filter_alpha": control.action_filter, "observe_filter": control.observe_filter,
         "inputs": inputs, "outputs": outputs,

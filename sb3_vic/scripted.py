@@ -27,7 +27,7 @@ import sb3_vic  # noqa: F401  (registers the ids)
 from sb3_vic.config import ConfigError, parse_key_values
 from sb3_vic.envs.circle_task import ArmCircleEnv
 from sb3_vic.registration import resolve_env_id
-from sb3_vic.wrappers import CartesianTargets, CartesianVariableGain, VariableGainPD
+from sb3_vic.wrappers import CartesianTargets, VariableGainPD
 
 DOWN = (1.0, 0.0, 0.0, 0.0)  # quaternion (x, y, z, w): the tool's z axis pointing straight down
 
@@ -54,7 +54,7 @@ class CircleController:
         self.control: VariableGainPD | CartesianTargets = control
         self.robot: ArmCircleEnv = env.unwrapped
         self.hover_height, self.lookahead, self.force_gain = hover_height, lookahead, force_gain
-        variable = isinstance(control, (VariableGainPD, CartesianVariableGain))
+        variable = control.command_map.gains is not None
         if stiffness_scale is None:
             stiffness_scale = self.robot.arm.scripted_stiffness
         self.gain_action = np.full(control.n_axes if variable else 0, 2.0 * stiffness_scale - 1.0)
@@ -80,7 +80,7 @@ class CircleController:
             z = robot.table_height - self.depth
         target = np.array([cx + radius * np.cos(angle), cy + radius * np.sin(angle), z])
         frame = target + np.array([0.0, 0.0, robot.tip_below_frame])  # the tool link's frame sits above the tip
-        if isinstance(self.control, CartesianTargets):  # the task point is the tool link's frame: no IK
+        if self.control.command_map.family == "task":  # the task point is the tool link's frame: no IK
             x_des = self.control.x_nominal.copy()  # the nominal orientation (pointing down) on orientation axes
             x_des[:3] = frame
             targets = self.control.target_action(x_des[self.control.axes])

@@ -118,8 +118,13 @@ class Arm:
                                  "be out of reach with the tool pointing down, which the scripted reference shows)")
 
     def controls(self) -> dict[str, dict[str, Any]]:
-        """``control_defaults``, or the KUKA's recipe on this arm's gains: targets ``q + a * 0.1`` rad and ``x + a
-        * 5`` cm, the variable range 1/10 to 2x of the joint gains, the tracking weight 1."""
+        """``control_defaults``, or the recipe every packaged arm takes, on this arm's gains: targets ``q + a * 0.1``
+        rad and ``x + a * 5`` cm, the variable range 1/10 to 2x of the joint gains, the tracking weight 1.
+
+        The relative map at 0.1 rad: on KukaCircleHeight with variable gains (TD3, 60k steps, 3 seeds) the final
+        evaluation returns were -48 (-85 to -2) against -750 for the joint-range map; HOME +- 0.5 rad scored -9 but
+        leaves circle points 1.5-3.1 cm out of reach (docs/TARGET_MAPS.md). The Cartesian targets ``x + a * 5`` cm are
+        robosuite's OSC delta cap, as the joint ids' relative map."""
         gains = tuple(float(k) for k in self.joint_gains)
         return self.control_defaults or {
             "Torque": {}, "FixedGain": {"kp": gains, "target_map": "relative", "target_span": 0.1},

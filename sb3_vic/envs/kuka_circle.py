@@ -52,19 +52,6 @@ KUKA_LWR = Arm(
     max_table_height={"flange": 1.1, "sphere": 1.0},
     #: over the table's reach, below the shoulder, and within 1 rad of the tool pointing down
     task_workspace=((0.2, -0.6, 0.5, -1.0, -1.0, -1.0), (1.0, 0.6, 1.4, 1.0, 1.0, 1.0)),
-    #: targets q + a * 0.1 rad: on KukaCircleHeight with variable gains (TD3, 60k steps, 3 seeds) the final
-    #: evaluation returns were -48 (-85 to -2) against -750 for the joint-range map; HOME +- 0.5 rad scored
-    #: -9 but leaves circle points 1.5-3.1 cm out of reach (docs/TARGET_MAPS.md). The Cartesian ids: targets
-    #: x + a * 5 cm (robosuite's OSC delta cap), as the joint ids' relative map
-    control_defaults={
-        "Torque": {},
-        "FixedGain": {"kp": KUKA_KP, "target_map": "relative", "target_span": 0.1},
-        "VariableGain": {"kp_range": (tuple(float(k) / 10 for k in KUKA_KP), tuple(2.0 * k for k in KUKA_KP)),
-                         "target_map": "relative", "target_span": 0.1},
-        "CartesianFixedGain": {"target_map": "relative", "target_span": 0.05},
-        "CartesianVariableGain": {"target_map": "relative", "target_span": 0.05},
-        "Tracking": {"k": 1.0},
-    },
     #: plain: 500 N/m, 50 Nm/rad about the horizontal axes and 10 about the tool's (whose inertia is 0.001 kg m^2,
     #: as joint a7's Kp 10), the variable range 1/10 to 2x of it (as the joint one); damping ``dx / sqrt(kx)`` 2
     #: (0.5 and 0.05 on the rotations): critical damping of the task-space inertia at HOME (2 sqrt(Lambda_ii): 5.6,

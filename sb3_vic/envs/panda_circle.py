@@ -54,16 +54,6 @@ PANDA = Arm(
     #: the log range (pace 0.64-0.85), 2 of 3 at 0.6 (docs/robots.md)
     scripted_stiffness=0.95,
     task_workspace=((0.1, -0.5, 0.5, -1.0, -1.0, -1.0), (0.8, 0.5, 1.3, 1.0, 1.0, 1.0)),
-    #: as the KUKA's: targets q + a * 0.1 rad and x + a * 5 cm; the variable range 1/10 to 2x of the fixed gain
-    control_defaults={
-        "Torque": {},
-        "FixedGain": {"kp": PANDA_KP, "target_map": "relative", "target_span": 0.1},
-        "VariableGain": {"kp_range": (tuple(k / 10 for k in PANDA_KP), tuple(2.0 * k for k in PANDA_KP)),
-                         "target_map": "relative", "target_span": 0.1},
-        "CartesianFixedGain": {"target_map": "relative", "target_span": 0.05},
-        "CartesianVariableGain": {"target_map": "relative", "target_span": 0.05},
-        "Tracking": {"k": 1.0},
-    },
     #: plain: franka_ros's Cartesian impedance example (200 N/m, 10 Nm/rad, damping 2 sqrt(k)); operational:
     #: robosuite's OSC defaults, as the KUKA's
     cartesian_gains={

@@ -1,7 +1,6 @@
 """Action parametrisations and the trajectory-tracking reward, as Gymnasium wrappers."""
 
 from sb3_vic.wrappers.cartesian import (
-                                      CARTESIAN_TARGET_MAPS,
                                       CartesianFixedGain,
                                       CartesianTargets,
                                       CartesianVariableGain,
@@ -16,6 +15,6 @@ from sb3_vic.wrappers.control import (
 )
 from sb3_vic.wrappers.tracking import TrajectoryTrackingReward
 
-__all__ = ["CARTESIAN_TARGET_MAPS", "TARGET_MAPS", "CartesianFixedGain", "CartesianTargets", "CartesianVariableGain",
+__all__ = ["TARGET_MAPS", "CartesianFixedGain", "CartesianTargets", "CartesianVariableGain",
            "FixedGainPD", "ImpedanceAction", "PositionTargets", "TorqueControl",
            "TrajectoryTrackingReward", "VariableGainPD"]

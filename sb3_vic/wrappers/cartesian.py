@@ -29,9 +29,8 @@ import gymnasium as gym
 import numpy as np
 
 from sb3_vic.envs.task_space import FORMS, TaskSpaceLaw
-from sb3_vic.wrappers.control import ImpedanceAction, checked_scale, gain_action, gain_range, mapped_gain, per_joint
-
-CARTESIAN_TARGET_MAPS = ("range", "nominal", "relative", "incremental")
+from sb3_vic.wrappers.control import ImpedanceAction
+from sb3_vic.wrappers.maps import TARGET_MAPS, GainMap, TargetMap, TaskCommandMap, checked_scale, gain_range, per_joint
 
 
 class CartesianTargets(ImpedanceAction):
@@ -49,6 +48,7 @@ class CartesianTargets(ImpedanceAction):
     """
 
     has_position_targets = True
+    command_map: TaskCommandMap  # type: ignore[assignment]  (the task-space command's map)
 
     def __init__(self, env: gym.Env, values_per_axis: int, axes: str | None, form: str | None, target_map: str,
                  target_span: Any, held_kx: Any, damping: Any, action_filter: float, observe_filter: bool) -> None:
@@ -76,8 +76,8 @@ class CartesianTargets(ImpedanceAction):
         self.gains = robot.cartesian_gains[form]
         self.held = np.setdiff1d(np.arange(n_task), self.axes)
         self.x_low, self.x_high = (np.asarray(bound, dtype=np.float64) for bound in robot.task_workspace)
-        if target_map not in CARTESIAN_TARGET_MAPS:
-            raise ValueError(f"target_map must be one of {', '.join(map(repr, CARTESIAN_TARGET_MAPS))} in task "
+        if target_map not in TARGET_MAPS:
+            raise ValueError(f"target_map must be one of {', '.join(map(repr, TARGET_MAPS))} in task "
                              f"space, got {target_map!r}")
         self.target_map = target_map
         self.x_nominal = robot.task_coordinates(robot.nominal_posture)
@@ -102,6 +102,9 @@ class CartesianTargets(ImpedanceAction):
                 raise ValueError(f"the target box {np.round(self.x_nominal[self.axes], 4).tolist()} +- "
                                  f"{target_span!r} leaves {type(robot).__name__}'s task_workspace "
                                  f"[{low.tolist()}, {high.tolist()}] on axes {names}")
+        if target_map in ("relative", "incremental"):
+            self.target_center = np.zeros(len(self.axes))  # the based maps have no centre
+        self.action_targets = TargetMap(target_map, self.target_center, self.target_span, low, high)
         held_default = self.robot_gain("kx")[self.held]
         self.held_kx = per_joint("held_kx", held_default if held_kx is None else held_kx, len(self.held), positive=True)
         self.damping = per_joint("damping", self.gains["damping"] if damping is None else damping, n_task,
@@ -129,29 +132,38 @@ class CartesianTargets(ImpedanceAction):
         info["commanded_axes"] = self.axes.copy()  # what metrics, figures and the tracking reward read of x_des and x
         return obs, reward, terminated, truncated, info
 
+    def target_base(self) -> np.ndarray:
+        """The commanded axes' base this step: the measured task coordinates (``"relative"``), the previous targets
+        (``"incremental"``, the measured coordinates at an episode's start), or zeros for the box maps."""
+        if not self.action_targets.based:
+            return np.zeros(len(self.axes))
+        if self.target_map == "incremental" and self.last_target is not None:
+            return self.last_target
+        return self.get_wrapper_attr("measured_x")[self.axes]
+
     def task_targets(self, a: np.ndarray) -> np.ndarray:
         """Targets on the commanded axes (m or rad, shape ``(n_axes,)``) for actions ``a`` in ``[-1, 1]``."""
-        if self.target_map in ("range", "nominal"):
-            return self.target_center + a * self.target_span
-        if self.target_map == "incremental" and self.last_target is not None:
-            base = self.last_target
-        else:
-            base = self.get_wrapper_attr("measured_x")[self.axes]
-        return np.clip(base + a * self.target_span, self.x_low[self.axes], self.x_high[self.axes])
+        return self.action_targets.targets(a, self.target_base())
 
     def target_action(self, x_des: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`task_targets` (in the current state), clipped to ``[-1, 1]``."""
-        center = self.task_targets(np.zeros(len(self.axes)))
-        return np.clip((np.asarray(x_des) - center) / self.target_span, -1.0, 1.0)
+        return self.action_targets.action(x_des, self.target_base())
 
-    def task_command(self, a: np.ndarray, kx: np.ndarray) -> dict[str, np.ndarray]:
-        """The command for target actions ``a`` and stiffness ``kx`` on the commanded axes; the held axes at
-        the nominal pose with ``held_kx``."""
-        self.last_target = self.task_targets(a)
-        x_des, stiffness = self.x_nominal.copy(), np.empty(len(self.x_nominal))
-        x_des[self.axes], stiffness[self.axes] = self.last_target, kx
-        stiffness[self.held] = self.held_kx
-        return {"x_des": x_des, "kx": stiffness, "dx": self.damping * np.sqrt(stiffness)}
+    def task_map(self, kx: np.ndarray | None = None, gains: GainMap | None = None) -> TaskCommandMap:
+        """The whole map, the commanded axes' targets and stiffness (``kx`` fixed, or ``gains``) put in place and
+        the held axes at the nominal pose with ``held_kx``."""
+        n, n_task = len(self.axes), len(self.x_nominal)
+        select = np.zeros((n, n_task))  # commanded values @ select puts them on their task axes
+        select[np.arange(n), self.axes] = 1.0
+        held_x, held_kx = self.x_nominal.copy(), np.zeros(n_task)
+        held_x[self.axes] = 0.0
+        held_kx[self.held] = self.held_kx
+        return TaskCommandMap(n, self.action_targets, select, held_x, held_kx, self.damping, kx=kx, gains=gains)
+
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        x_des, kx, dx = self.command_map.command(a, self.target_base())
+        self.last_target = x_des[self.axes]  # the incremental map's next base
+        return {"x_des": x_des, "kx": kx, "dx": dx}
 
 
 class CartesianFixedGain(CartesianTargets):
@@ -181,9 +193,8 @@ class CartesianFixedGain(CartesianTargets):
                                                  action_filter=action_filter, observe_filter=observe_filter)
         super().__init__(env, 1, axes, form, target_map, target_span, held_kx, damping, action_filter, observe_filter)
         self.kx = per_joint("kx", self.robot_gain("kx")[self.axes] if kx is None else kx, len(self.axes), positive=True)
+        self.command_map = self.task_map(kx=self.kx)
 
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        return self.task_command(a, self.kx)
 
 
 class CartesianVariableGain(CartesianTargets):
@@ -223,15 +234,14 @@ class CartesianVariableGain(CartesianTargets):
             kx_range = (self.robot_gain("kx_range", 0)[self.axes], self.robot_gain("kx_range", 1)[self.axes])
         self.kx_low, self.kx_high = gain_range("kx_range", kx_range, len(self.axes))
         self.scale = checked_scale(scale)
+        self.gain_map = GainMap(self.kx_low, self.kx_high, self.scale)
+        self.command_map = self.task_map(gains=self.gain_map)
 
     def stiffness(self, a: np.ndarray) -> np.ndarray:
         """Stiffness of the commanded axes for gain actions ``a`` in ``[-1, 1]^n_axes``."""
-        return mapped_gain(a, self.kx_low, self.kx_high, self.scale)
+        return self.gain_map.gains(a)
 
     def stiffness_action(self, kx: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
-        return gain_action(kx, self.kx_low, self.kx_high, self.scale)
+        return self.gain_map.action(kx)
 
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        n = len(self.axes)
-        return self.task_command(a[:n], self.stiffness(a[n:]))

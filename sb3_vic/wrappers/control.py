@@ -30,8 +30,6 @@ observation, so that the policy sees the command it is moving from; without it t
 
 from __future__ import annotations
 
-import math
-from collections.abc import Callable
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -39,8 +37,7 @@ import numpy as np
 from gymnasium import spaces
 
 from sb3_vic.commands import COMMAND_KEY_SET
-
-TARGET_MAPS = ("range", "nominal", "relative", "incremental")
+from sb3_vic.wrappers.maps import TARGET_MAPS, GainMap, JointCommandMap, TargetMap, checked_scale, gain_range, per_joint
 
 
 class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
@@ -51,6 +48,9 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
     """
 
     has_position_targets: ClassVar[bool]
+    #: the parametrisation's whole map from an action to the command, which :mod:`sb3_vic.export` runs on tensors
+    #: (:mod:`sb3_vic.wrappers.maps`); each subclass sets it
+    command_map: JointCommandMap
 
     def __init__(self, env: gym.Env, values_per_axis: int, action_filter: float = 1.0,
                  observe_filter: bool = False, n_axes: int | None = None) -> None:
@@ -121,9 +121,14 @@ class ImpedanceAction(gym.ActionWrapper, gym.utils.RecordConstructorArgs):
         return self.command(a)
 
     def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        """The command for a finite action ``a`` in ``[-1, 1]``, shape ``(action_dim,)``: each
-        entry of shape ``(n_joints,)``."""
-        raise NotImplementedError
+        """The command for a finite action ``a`` in ``[-1, 1]``, shape ``(action_dim,)``: each entry of shape
+        ``(n_joints,)``, from :attr:`command_map` (the map export runs too)."""
+        q_des, kp, kd, tau_ff = self.command_map.command(a, self.target_base())
+        return {"q_des": q_des, "kp": kp, "kd": kd, "tau_ff": tau_ff}
+
+    def target_base(self) -> np.ndarray:
+        """The base the map's targets move with this step (zeros where they do not), shape ``(n_joints,)``."""
+        return self._zeros
 
 
 class TorqueControl(ImpedanceAction):
@@ -142,9 +147,8 @@ class TorqueControl(ImpedanceAction):
         gym.utils.RecordConstructorArgs.__init__(self, action_filter=action_filter, observe_filter=observe_filter)
         super().__init__(env, values_per_axis=1, action_filter=action_filter, observe_filter=observe_filter)
 
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        zeros = self._zeros
-        return {"q_des": zeros, "kp": zeros, "kd": zeros, "tau_ff": a * self.tau_max}
+        self.command_map = JointCommandMap(self.n_joints, self.tau_max)
+
 
 
 class PositionTargets(ImpedanceAction):
@@ -170,6 +174,7 @@ class PositionTargets(ImpedanceAction):
         n = self.n_joints
         if target_map == "range":  # target_span is the other maps' (an id's default may carry one)
             self.target_center, self.target_span = (self.q_high + self.q_low) / 2, (self.q_high - self.q_low) / 2
+            self.action_targets = TargetMap(target_map, self.target_center, self.target_span, self.q_low, self.q_high)
             return
         if target_span is None:
             raise ValueError(f"target_map={target_map!r} needs target_span (rad, > 0, scalar or {n} numbers)")
@@ -183,23 +188,31 @@ class PositionTargets(ImpedanceAction):
                                  f"leaves the joint limits [{self.q_low.tolist()}, {self.q_high.tolist()}] "
                                  f"at joints {outside}")
             self.target_center = nominal
+        else:
+            self.target_center = np.zeros(n)  # the based maps have no centre
+        self.action_targets = TargetMap(target_map, self.target_center, self.target_span, self.q_low, self.q_high)
 
     def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
         self.last_target = None  # the incremental map starts from the measured positions
         return super().reset(**kwargs)
 
+    def target_base(self) -> np.ndarray:
+        """The measured joint positions (``"relative"``), the previous target (``"incremental"``, the measured
+        positions at an episode's start), or zeros for the box maps, which ignore it."""
+        if not self.action_targets.based:
+            return self._zeros
+        if self.target_map == "incremental" and self.last_target is not None:
+            return self.last_target
+        return self.get_wrapper_attr("measured_q")
+
+    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
+        command = super().command(a)
+        self.last_target = command["q_des"]  # the incremental map's next base
+        return command
+
     def joint_targets(self, a: np.ndarray) -> np.ndarray:
         """Desired joint positions (rad) for target actions ``a`` in ``[-1, 1]^n`` in the current state."""
-        if self.target_map in ("relative", "incremental"):
-            base = self.last_target if self.target_map == "incremental" and self.last_target is not None else (
-                self.get_wrapper_attr("measured_q"))
-            return np.clip(base + a * self.target_span, self.q_low, self.q_high)
-        return self.target_center + a * self.target_span
-
-    def sent_targets(self, a: np.ndarray) -> np.ndarray:
-        """:meth:`joint_targets` of the action being sent, remembered as the incremental map's next base."""
-        self.last_target = self.joint_targets(a)
-        return self.last_target
+        return self.action_targets.targets(a, self.target_base())
 
     def target_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """The lowest and highest desired positions (rad) an action can command in the current state."""
@@ -207,8 +220,7 @@ class PositionTargets(ImpedanceAction):
 
     def target_action(self, q_des: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`joint_targets` (in the current state), clipped to ``[-1, 1]``."""
-        center = self.joint_targets(np.zeros(self.n_joints))  # where a = 0 puts the target
-        return np.clip((np.asarray(q_des) - center) / self.target_span, -1.0, 1.0)
+        return self.action_targets.action(q_des, self.target_base())
 
 
 class FixedGainPD(PositionTargets):
@@ -242,9 +254,8 @@ class FixedGainPD(PositionTargets):
             ratio = per_joint("damping_ratio", self.get_wrapper_attr("damping_ratio"), n, positive=False)
             kd = ratio * np.sqrt(self.kp)
         self.kd = per_joint("kd", kd, n, positive=False)
+        self.command_map = JointCommandMap(n, self.tau_max, self.action_targets, kp=self.kp, kd=self.kd)
 
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        return {"q_des": self.sent_targets(a), "kp": self.kp, "kd": self.kd, "tau_ff": self._zeros}
 
 
 class VariableGainPD(PositionTargets):
@@ -292,77 +303,16 @@ class VariableGainPD(PositionTargets):
             damping = self.get_wrapper_attr("damping_ratio")
         self.damping = per_joint("damping", damping, n, positive=False)
         self.scale = checked_scale(scale)
+        self.gain_map = GainMap(self.kp_low, self.kp_high, self.scale)
+        self.command_map = JointCommandMap(n, self.tau_max, self.action_targets, gains=self.gain_map,
+                                         damping=self.damping)
 
     def stiffness(self, a: np.ndarray) -> np.ndarray:
         """Stiffness (Nm/rad) for gain actions ``a`` in ``[-1, 1]^n``."""
-        return mapped_gain(a, self.kp_low, self.kp_high, self.scale)
+        return self.gain_map.gains(a)
 
     def stiffness_action(self, kp: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`stiffness`, clipped to ``[-1, 1]``."""
-        return gain_action(kp, self.kp_low, self.kp_high, self.scale)
-
-    def command(self, a: np.ndarray) -> dict[str, np.ndarray]:
-        n = self.n_joints
-        kp = self.stiffness(a[n:])
-        return {"q_des": self.sent_targets(a[:n]), "kp": kp, "kd": self.damping * np.sqrt(kp), "tau_ff": self._zeros}
+        return self.gain_map.action(kp)
 
 
-def checked_scale(scale: str) -> str:
-    """``scale`` if it is ``"log"`` or ``"linear"``; ValueError otherwise."""
-    if scale not in ("log", "linear"):
-        raise ValueError(f"scale must be 'log' or 'linear', got {scale!r}")
-    return scale
-
-
-def gain_range(name: str, value: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """The gain range ``name`` = ``(low, high)`` as two arrays of shape ``(n,)``; ValueError unless
-    ``0 < low < high``."""
-    try:
-        low, high = value
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair (low, high), got {value!r}") from None
-    low, high = per_joint(f"{name} low", low, n, positive=True), per_joint(f"{name} high", high, n, positive=True)
-    if np.any(low >= high):
-        raise ValueError(f"{name} must have low < high, got {value!r}")
-    return low, high
-
-
-def mapped_gain(a: np.ndarray, low: np.ndarray, high: np.ndarray, scale: str) -> np.ndarray:
-    """Gains for actions ``a`` in ``[-1, 1]``: ``low * (high / low) ** u`` (``"log"``) or linear,
-    ``u = (a + 1) / 2``. The power is the C library's, element by element: NumPy's AVX-512 kernels
-    round ``**``, ``exp`` and ``log`` differently, so a seed would step differently on CPUs with and
-    without AVX-512."""
-    u = 0.5 * (np.asarray(a) + 1.0)
-    if scale == "log":
-        return low * libm(math.pow, high / low, u)
-    return low + u * (high - low)
-
-
-def gain_action(gain: np.ndarray, low: np.ndarray, high: np.ndarray, scale: str) -> np.ndarray:
-    """The inverse of :func:`mapped_gain`, clipped to ``[-1, 1]``."""
-    gain = np.clip(gain, low, high)
-    if scale == "log":
-        u = libm(math.log, gain / low) / libm(math.log, high / low)
-    else:
-        u = (gain - low) / (high - low)
-    return 2.0 * u - 1.0
-
-
-def libm(function: Callable[..., float], *arrays: np.ndarray) -> np.ndarray:
-    """``function`` (one of :mod:`math`'s) applied element by element to the broadcast ``arrays``,
-    as a float64 array of their shape: the same bits on every CPU."""
-    broadcast = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in arrays))
-    flat = [function(*values) for values in zip(*(x.ravel().tolist() for x in broadcast))]
-    return np.array(flat, dtype=np.float64).reshape(broadcast[0].shape)
-
-
-def per_joint(name: str, value: float | np.ndarray, n: int, positive: bool) -> np.ndarray:
-    """``value`` broadcast to shape ``(n,)``; ValueError unless finite and > 0 (or >= 0)."""
-    try:
-        array = np.broadcast_to(np.asarray(value, dtype=np.float64), (n,)).copy()
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number or {n} numbers, got {value!r}") from None
-    bound_ok = array > 0 if positive else array >= 0
-    if not np.all(np.isfinite(array) & bound_ok):
-        raise ValueError(f"{name} must be finite and {'> 0' if positive else '>= 0'}, got {value!r}")
-    return array
