@@ -47,8 +47,9 @@ def run_one(env_id: str, seed: int) -> None:
     if train.returncode != 0:
         raise RuntimeError(f"{env_id} seed {seed}: {train.stderr[-2000:]}")
     (run,) = log_folder.glob("*/*")
-    result = {"env_id": env_id, "seed": seed, "train_wall_s": round(wall, 1), "backend": backend_of(run),
-              "first_lines": train.stdout.splitlines()[:4], "config": (run / "config.yml").read_text()}
+    config = (run / "config.yml").read_text()
+    result = {"env_id": env_id, "seed": seed, "train_wall_s": round(wall, 1), "backend": backend_of(config),
+              "first_lines": train.stdout.splitlines()[:4], "config": config}
     for model in ("best_model", "final_model"):
         out = run / f"evaluation_{model}"
         evaluate = subprocess.run([sys.executable, "-m", "sb3_vic.evaluate", "--model", str(run / f"{model}.zip"),
@@ -64,9 +65,9 @@ def run_one(env_id: str, seed: int) -> None:
           f"{result['final_model']['solved']:.1f} (final)", flush=True)
 
 
-def backend_of(run: Path) -> str:
-    """The backend a run folder trained on, from its config.yml."""
-    for line in (run / "config.yml").read_text().splitlines():
+def backend_of(config_text: str) -> str:
+    """The backend a run trained on, from its config.yml's text (runs before backends were recorded: SB3)."""
+    for line in config_text.splitlines():
         if line.startswith("backend:"):
             return line.split(":", 1)[1].strip()
     return "sb3"
@@ -81,7 +82,7 @@ def write_table() -> None:
     for env_id in ENV_IDS:
         for path in sorted(result_path(env_id, 0).parent.glob("seed_*.json"), key=lambda p: int(p.stem[5:])):
             r = json.loads(path.read_text())
-            groups.setdefault((env_id, r.get("backend", "sb3")), []).append(r)
+            groups.setdefault((env_id, backend_of(r["config"])), []).append(r)
     summary = []
     for (env_id, backend), done in groups.items():
         for r in done:

@@ -152,9 +152,10 @@ class HopperEnv(ImpedanceEnv):
     #: SBX's TD3 trains the hopper about 1.6x faster than SB3's, and its seeds scored at least as well in the 30-seed
     #: study (P(SBX > SB3) = 0.66 [0.42, 0.87] for variable gain); without SBX the hopper trains on SB3 and says so
     default_backend = "sbx"
-    #: the default command's median beside another training, on this project's 2-core CPU machine: SB3 over seeds
-    #: 20-24 (18-27 min), SBX over seeds 40-44 (benchmarks/results/defaults_check/)
-    default_run_minutes = {"sbx": 10.7, "sb3": 20.2}
+    #: the default command's median beside another training, on this project's 2-core CPU machine: SBX over seeds
+    #: 40-46 (8.4-13.9 min; 8.4-9.6 with nothing else beside it), SB3 over seeds 20-24 (18-27 min)
+    #: (benchmarks/results/defaults_check/)
+    default_run_minutes = {"sbx": 10.4, "sb3": 20.2}
     #: the foot's centre relative to the hip in the leg's plane (world x forward, z up; m)
     task_axes = ("x", "z")
     task_frame = ("the foot's centre minus the hip axis's point, in the world's x (forward) and z (up), m; the leg "
