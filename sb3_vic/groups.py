@@ -52,6 +52,7 @@ from sb3_vic.sbx_internals import (
     train_step,
     updates_done,
 )
+from sb3_vic.signals import stopping_on_signals
 
 #: (algo, backend) pairs that train in groups: SBX's learners whose ``_train`` is grouped here
 GROUPABLE = (("td3", "sbx"), ("ddpg", "sbx"), ("sac", "sbx"))
@@ -497,7 +498,6 @@ def train_group(members: list[tuple[dict[str, Any], Path]], options: Any, resume
     Returns True when every seed ran to its budget; False when a signal stopped them, after each saved
     a checkpoint. ConfigError, before anything is written, for a learner that cannot group or a group
     whose replay buffers would not fit in memory."""
-    from sb3_vic.signals import stopping_on_signals
     from sb3_vic.training import open_run
 
     if not resume:

@@ -223,9 +223,9 @@ def method_note(rows: list[dict], improvements: list[dict]) -> str:
     sampled = [p for p in improvements if p["resamples"]]
     pair_error = max((p["mc_error"] for p in sampled), default=0.0)
     pairs = (f"the probabilities' intervals are exact bootstrap distributions where the smaller arm has at most "
-             f"{statistics.EXACT_MAX_TRIALS} trials ({len(improvements) - len(sampled)} of {len(improvements)}), "
-             f"otherwise {statistics.RESAMPLES:,} resamples (largest Monte-Carlo error of an end {pair_error:.2g})"
-             if improvements else "")
+             f"{statistics.EXACT_MAX_TRIALS} trials ({len(improvements) - len(sampled)} of {len(improvements)})"
+             + (f", the others from {statistics.RESAMPLES:,} resamples (largest Monte-Carlo error of an end "
+                f"{pair_error:.2g})" if sampled else "") if improvements else "")
     return (f"Intervals: 95 % stratified bootstrap, percentile method (rliable's scheme; sb3_vic.statistics). The "
             f"means and IQMs from {statistics.RESAMPLES:,} resamples (largest Monte-Carlo error of an end "
             f"{score_error:.2g})" + (f"; {pairs}" if pairs else "") + ". Each interval is printed to the power of ten "
