@@ -173,7 +173,11 @@ def sweep_cli(config: Path, *flags: str) -> subprocess.Popen:
 @pytest.mark.slow
 def test_the_sweep_command_line_takes_out_and_workers_and_exits_1_on_a_failed_trial(tmp_path):
     config = tmp_path / "sweep.yml"
-    config.write_text(SWEEP.format(out=tmp_path / "ignored", kp="[5.0, -1.0]"))  # kp -1 fails in the trial
+    # kp 10's arm builds its env (the sweep checks every arm's env before it starts) but not its learner
+    config.write_text(SWEEP.format(out=tmp_path / "ignored", kp="5.0") + """  - env: sb3_vic/Hopper-FixedGain-v0
+    env_kwargs: {kp: 10.0, episode_duration: 0.3}
+    hyperparams: {learning_starts: 100, batch_size: 32, learning_rate: -1.0}
+""")
     proc = sweep_cli(config, "--out", str(tmp_path / "given"), "--max-workers", "1")
     out, err = proc.communicate()
     assert proc.returncode == 1, err
@@ -182,7 +186,7 @@ def test_the_sweep_command_line_takes_out_and_workers_and_exits_1_on_a_failed_tr
     assert not (tmp_path / "ignored").exists()
     (failure,) = [json.loads(line) for line in (tmp_path / "given" / "failures.jsonl").read_text().splitlines()
                   if json.loads(line).get("final")] or [None]
-    assert failure is None or "kp" in failure["error"]
+    assert failure is None or "learning rate" in failure["error"]
 
 
 @pytest.mark.slow
