@@ -26,6 +26,12 @@
 #   kp_range 20.0): both failed at construction, so fixed Kp 20 ran first. Fixed to [[0.5, 20.0]] and their six
 #   failed trial folders removed before any variable-gain trial trained; the sweep now checks every arm's env
 #   kwargs before it starts (issue 74's bad input). The order of the trials that ran is Kp 20, variable gain, Kp 15.
+# Read on 2026-12-25 by the rules above, all 9 trials (mean final score over seeds 0-2; every trial solved):
+#   Kp 10 238.5 (the study's seeds, SB3), Kp 15 226.8, Kp 20 226.9; variable gain [0.5, 20] 188.2 (still rising,
+#   +6.0 % by the study's rule), against [0.5, 10]'s 167.1 on the same seeds. Kp 10 stays the best fixed gain and
+#   is inside the grid {1, 3, 5, 10, 15, 20}: no full arm of Kp 15 or 20. Beyond the rule: on SBX alone the top is
+#   flat (Kp 10's SBX seeds 10-29 of hopper_study_30 end at 222, Kp 15 and 20 at 227 here). Next by the rules:
+#   variable gain [0.5, 20] at seeds 3-9, then "variable vs best fixed" at 10 seeds an arm.
 out: sweeps/results/hopper_grid_edge
 algo: td3
 backend: sbx
