@@ -30,7 +30,16 @@ import numpy as np
 
 from sb3_vic.envs.task_space import FORMS, TaskSpaceLaw
 from sb3_vic.wrappers.control import ImpedanceAction
-from sb3_vic.wrappers.maps import TARGET_MAPS, GainMap, TargetMap, TaskCommandMap, checked_scale, gain_range, per_joint
+from sb3_vic.wrappers.maps import (
+    BASED_MAPS,
+    TARGET_MAPS,
+    GainMap,
+    TargetMap,
+    TaskCommandMap,
+    checked_scale,
+    gain_range,
+    per_joint,
+)
 
 
 class CartesianTargets(ImpedanceAction):
@@ -48,7 +57,8 @@ class CartesianTargets(ImpedanceAction):
     """
 
     has_position_targets = True
-    command_map: TaskCommandMap  # type: ignore[assignment]  (the task-space command's map)
+    #: the map from an action to the task-space command (:mod:`sb3_vic.wrappers.maps`), which export runs too
+    command_map: TaskCommandMap
 
     def __init__(self, env: gym.Env, values_per_axis: int, axes: str | None, form: str | None, target_map: str,
                  target_span: Any, held_kx: Any, damping: Any, action_filter: float, observe_filter: bool) -> None:
@@ -102,7 +112,7 @@ class CartesianTargets(ImpedanceAction):
                 raise ValueError(f"the target box {np.round(self.x_nominal[self.axes], 4).tolist()} +- "
                                  f"{target_span!r} leaves {type(robot).__name__}'s task_workspace "
                                  f"[{low.tolist()}, {high.tolist()}] on axes {names}")
-        if target_map in ("relative", "incremental"):
+        if target_map in BASED_MAPS:
             self.target_center = np.zeros(len(self.axes))  # the based maps have no centre
         self.action_targets = TargetMap(target_map, self.target_center, self.target_span, low, high)
         held_default = self.robot_gain("kx")[self.held]
@@ -194,7 +204,6 @@ class CartesianFixedGain(CartesianTargets):
         super().__init__(env, 1, axes, form, target_map, target_span, held_kx, damping, action_filter, observe_filter)
         self.kx = per_joint("kx", self.robot_gain("kx")[self.axes] if kx is None else kx, len(self.axes), positive=True)
         self.command_map = self.task_map(kx=self.kx)
-
 
 
 class CartesianVariableGain(CartesianTargets):

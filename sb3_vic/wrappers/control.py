@@ -150,7 +150,6 @@ class TorqueControl(ImpedanceAction):
         self.command_map = JointCommandMap(self.n_joints, self.tau_max)
 
 
-
 class PositionTargets(ImpedanceAction):
     """Base class of the PD parametrisations: the first ``n_joints`` action entries are targets.
 
@@ -255,7 +254,6 @@ class FixedGainPD(PositionTargets):
             kd = ratio * np.sqrt(self.kp)
         self.kd = per_joint("kd", kd, n, positive=False)
         self.command_map = JointCommandMap(n, self.tau_max, self.action_targets, kp=self.kp, kd=self.kd)
-
 
 
 class VariableGainPD(PositionTargets):
