@@ -19,6 +19,10 @@
 #   above gets the range [0.5, 2x the best] of sweeps/paper/hopper_grid_edge.yml's rule.
 # - The screen decides nothing against the paper: it fixes which fixed gain the 30-seed cells of issue 73's point 3
 #   compare variable gain with.
+# Read on 2026-12-25, TD3's group (3 of 6 trials; DDPG's not yet run): Kp 3 without the filter 221.0, 235.7, 212.7,
+#   mean 223.1, against Kp 5's 219.8 on the same seeds: by the rule Kp 3 is TD3's new best fixed gain there, at the
+#   grid's bottom, so Kp 2 (seeds 0-2) is screened next, before any full arm (the margin, 3.3 points on 3 seeds, is
+#   well inside the seeds' spread; the rule, not the margin, decides). Every trial solved.
 out: sweeps/results/hopper_2x2_grid_edge
 backend: sbx
 seeds_per_process: 3
