@@ -29,7 +29,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import trim_mean
 
 #: resamples of a Monte-Carlo interval (rliable's own default is 50,000)
 RESAMPLES = 200_000
@@ -42,10 +41,19 @@ PRINT_SAFETY = 10.0
 #: the interval's coverage
 CONFIDENCE = 0.95
 
+def iqm_of_rows(samples: np.ndarray) -> np.ndarray:
+    """rliable's IQM (``scipy.stats.trim_mean(x, 0.25)``) of each row of ``samples`` ``(resamples, trials)``."""
+    try:
+        from scipy.stats import trim_mean
+    except ImportError as error:  # SciPy comes with the sweep extra (rliable's), not with the base install
+        raise ImportError(f"the IQM needs SciPy ({error}): pip install 'sb3_vic[sweep]'") from error
+    return trim_mean(samples, 0.25, axis=-1)
+
+
 #: statistics of resampled trials, shape ``(resamples, trials) -> (resamples,)``, by name
 STATISTICS: dict[str, Callable[[np.ndarray], np.ndarray]] = {
     "mean": lambda samples: samples.mean(axis=-1),
-    "iqm": lambda samples: trim_mean(samples, 0.25, axis=-1),
+    "iqm": iqm_of_rows,
 }
 
 
